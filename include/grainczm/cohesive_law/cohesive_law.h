@@ -1,0 +1,116 @@
+#ifndef grainczm_cohesive_law_cohesive_law_h
+#define grainczm_cohesive_law_cohesive_law_h
+
+#include <deal.II/base/tensor.h>
+
+#include <grainczm/cohesive_law/interface_properties.h>
+
+#include <array>
+
+namespace grainczm
+{
+  /**
+   * The traction-separation law of the grain interfaces, seed eqs. (1)-(16).
+   * A pure point-wise piece: (jump, committed history, properties) ->
+   * (traction, consistent tangent, updated history, crack state). It knows
+   * nothing of meshes or solvers. doc/theory.md states every equation and
+   * every choice the seed leaves open.
+   *
+   * Local frame: component 0 is the normal opening u (positive = opening,
+   * negative = closure), components 1..dim-1 the tangential slip s. The
+   * traction has the same layout; its normal component is positive in tension.
+   */
+  namespace CohesiveLaw
+  {
+    /// Crack state of one interface point, as counted in the seed's Fig. 11.
+    enum class CrackState : unsigned char
+    {
+      intact = 0,
+      softening_tensile,
+      softening_shear,
+      softening_mixed,
+      broken_tensile,
+      broken_shear,
+      broken_mixed
+    };
+
+    constexpr unsigned int n_crack_states = 7;
+
+    const char *
+    to_string(const CrackState state);
+
+    /**
+     * What a point remembers between load steps. Solvers keep one committed
+     * copy per interface quadrature point and overwrite it with the updated
+     * copy only when a step is accepted.
+     */
+    template <int dim>
+    struct History
+    {
+      /// Largest damage D ever reached: enforces irreversibility.
+      double max_damage = 0.;
+      /// Plastic slip of the residual-friction part (doc/theory.md).
+      std::array<double, dim - 1> frictional_slip{};
+      /// Whether the tensile (D_I > 0) / shear (D_II > 0) peak was passed.
+      bool mode_I_peaked  = false;
+      bool mode_II_peaked = false;
+
+      CrackState
+      crack_state() const;
+    };
+
+    template <int dim>
+    struct Response
+    {
+      dealii::Tensor<1, dim> traction;
+      /// d traction / d jump, the consistent tangent.
+      dealii::Tensor<2, dim> tangent;
+      History<dim>           history;
+      /// Damage D in force for this jump (>= history's previous value).
+      double damage;
+    };
+
+    template <int dim>
+    class Law
+    {
+    public:
+      explicit Law(const InterfaceProperties &properties);
+
+      /// Traction, tangent and updated history (implicit solvers).
+      Response<dim>
+      evaluate(const dealii::Tensor<1, dim> &jump,
+               const History<dim>           &committed) const;
+
+      /// Traction and updated history only (explicit solver, cheaper).
+      dealii::Tensor<1, dim>
+      traction(const dealii::Tensor<1, dim> &jump,
+               const History<dim>           &committed,
+               History<dim>                 &updated) const;
+
+      const InterfaceProperties &
+      properties() const;
+
+    private:
+      template <typename Number>
+      void
+      compute(const std::array<Number, dim> &jump,
+              const History<dim>            &committed,
+              std::array<Number, dim>       &traction,
+              History<dim>                  &updated,
+              double                        &damage) const;
+
+      template <typename Number>
+      Number
+      compressive_normal_stress(const Number &opening) const;
+
+      InterfaceProperties props;
+      // Quantities that do not depend on the state, computed once.
+      double peak_opening;
+      double mode_I_softening_length;
+      double tan_friction;
+      double tan_residual_friction;
+    };
+  } // namespace CohesiveLaw
+} // namespace grainczm
+
+#endif

@@ -1,0 +1,82 @@
+#ifndef grainczm_cohesive_law_interface_properties_h
+#define grainczm_cohesive_law_interface_properties_h
+
+#include <string>
+
+namespace grainczm
+{
+  namespace CohesiveLaw
+  {
+    /**
+     * How the length of the softening branch follows from the fracture energy
+     * (doc/theory.md, "Softening length").
+     */
+    enum class SofteningLengthRule
+    {
+      /// Seed eqs. (13)-(14): u_res - u_p = 3 G / f. Dissipates 1.159 G.
+      paper,
+      /// u_res - u_p = G / (0.386307 f): the softening branch dissipates G.
+      energy_consistent
+    };
+
+    SofteningLengthRule
+    parse_softening_length_rule(const std::string &name);
+
+    std::string
+    to_string(const SofteningLengthRule rule);
+
+    /**
+     * Everything the law needs to know about one interface type, in SI units
+     * (Pa, Pa/m, m, J/m^2, rad). Built by Materials::MaterialLibrary from the
+     * parameter file; the law itself never reads parameters.
+     */
+    struct InterfaceProperties
+    {
+      double normal_stiffness;        ///< k_n (= k_t of eq. 4) [Pa/m]
+      double shear_stiffness;         ///< k_sh [Pa/m]
+      double tensile_strength;        ///< f_t [Pa]
+      double cohesion;                ///< c [Pa], eq. (1)
+      double friction_angle;          ///< phi [rad], eq. (1)
+      double residual_cohesion;       ///< c_res [Pa]
+      double residual_friction_angle; ///< phi_res [rad]
+      double mode_I_energy;           ///< G_Ic [J/m^2], eq. (15)
+      double mode_II_energy;          ///< G_IIc [J/m^2]
+      double maximum_closure;         ///< u_max of eq. (16) [m]
+      /// Closure ratio u/u_max beyond which eq. (16) is continued linearly.
+      double              closure_linearization_ratio;
+      SofteningLengthRule softening_length_rule;
+
+      /// u_p = e f_t / k_n, eq. (9).
+      double
+      peak_opening() const;
+
+      /// u_res - u_p, eq. (13) or its energy-consistent variant.
+      double
+      mode_I_softening_length() const;
+
+      /// Shear strength f_sh = c + sigma_n tan(phi) of eq. (1) for a
+      /// compressive normal stress sigma_n (negative in tension, down to the
+      /// tension cut-off -f_t).
+      double
+      shear_strength(const double compressive_normal_stress) const;
+
+      /// Residual friction f_res = c_res + sigma_n tan(phi_res), never < 0.
+      double
+      residual_shear_strength(const double compressive_normal_stress) const;
+
+      /// s_p = e f_sh / k_sh, eq. (10).
+      double
+      peak_slip(const double compressive_normal_stress) const;
+
+      /// s_res - s_p, eq. (14) or its energy-consistent variant.
+      double
+      mode_II_softening_length(const double compressive_normal_stress) const;
+
+      /// Throws a clear message naming @p context if a value is impossible.
+      void
+      check(const std::string &context) const;
+    };
+  } // namespace CohesiveLaw
+} // namespace grainczm
+
+#endif

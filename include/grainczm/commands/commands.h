@@ -1,0 +1,49 @@
+#ifndef grainczm_commands_commands_h
+#define grainczm_commands_commands_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <vector>
+
+namespace grainczm
+{
+  class ParameterFile;
+
+  /**
+   * The subcommands of the `grainczm` executable. Each is a short function
+   * that reads like a deal.II tutorial's run(): declare, parse, build, do.
+   */
+  namespace Commands
+  {
+    struct Command
+    {
+      std::string name;
+      std::string summary;
+      /// Declares every entry the command reads, with the default material
+      /// names (for --print-parameters).
+      void (*declare_defaults)(dealii::ParameterHandler &prm);
+      /// Runs the command on a parameter file.
+      void (*run)(const ParameterFile &file);
+    };
+
+    const std::vector<Command> &
+    all();
+
+    /// The command called @p name; InputError listing the commands if none.
+    const Command &
+    find(const std::string &name);
+
+    void
+    declare_materials_defaults(dealii::ParameterHandler &prm);
+    void
+    run_materials(const ParameterFile &file);
+
+    void
+    declare_law_defaults(dealii::ParameterHandler &prm);
+    void
+    run_law(const ParameterFile &file);
+  } // namespace Commands
+} // namespace grainczm
+
+#endif

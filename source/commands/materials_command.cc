@@ -1,0 +1,29 @@
+#include <grainczm/base/parameter_file.h>
+#include <grainczm/commands/commands.h>
+#include <grainczm/materials/material_library.h>
+
+#include <iostream>
+
+namespace grainczm
+{
+  namespace Commands
+  {
+    void
+    declare_materials_defaults(dealii::ParameterHandler &prm)
+    {
+      Materials::MaterialLibrary::declare_parameters(prm);
+    }
+
+    void
+    run_materials(const ParameterFile &file)
+    {
+      dealii::ParameterHandler prm;
+      Materials::MaterialLibrary::declare_parameters(prm, file);
+      file.parse(prm);
+
+      Materials::MaterialLibrary materials;
+      materials.parse_parameters(prm);
+      materials.print(std::cout);
+    }
+  } // namespace Commands
+} // namespace grainczm

@@ -1,0 +1,39 @@
+#include <grainczm/base/exceptions.h>
+#include <grainczm/commands/commands.h>
+
+namespace grainczm
+{
+  namespace Commands
+  {
+    const std::vector<Command> &
+    all()
+    {
+      static const std::vector<Command> commands = {
+        {"materials",
+         "print the minerals, interface types and derived quantities "
+         "(G_Ic, G_IIc, u_p, u_res, s_p, s_res, k_s)",
+         &declare_materials_defaults,
+         &run_materials},
+        {"law",
+         "drive one interface point along opening, shear, mixed, "
+         "unload-reload and compression paths; write CSV and PNG curves",
+         &declare_law_defaults,
+         &run_law}};
+      return commands;
+    }
+
+    const Command &
+    find(const std::string &name)
+    {
+      std::string names;
+      for (const auto &command : all())
+        {
+          if (command.name == name)
+            return command;
+          names += (names.empty() ? "" : ", ") + command.name;
+        }
+      throw InputError("Unknown command '" + name + "'; the commands are: " +
+                       names + ". See grainczm --help.");
+    }
+  } // namespace Commands
+} // namespace grainczm

@@ -1,0 +1,46 @@
+# Unit tests (GoogleTest): physics checked with numbers, one executable per
+# concept. Command-line tests: the executable on prm files, bad input expected
+# to fail with a named message.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+foreach(name test_cohesive_law test_materials)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} grainczm_lib GTest::gtest_main)
+  deal_ii_setup_target(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# The main job of issue 2 (law demonstration) runs and reproduces f_t.
+add_test(NAME cli.law_demo
+  COMMAND grainczm law ${CMAKE_SOURCE_DIR}/tests/cli/law_demo_small.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.law_demo PROPERTIES
+  PASS_REGULAR_EXPRESSION "opening: +peak 35 MPa \\(f_t = 35\\)")
+
+add_test(NAME cli.help COMMAND grainczm --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "law +drive")
+
+add_test(NAME cli.print_parameters COMMAND grainczm --print-parameters law)
+set_tests_properties(cli.print_parameters PROPERTIES
+  PASS_REGULAR_EXPRESSION "Maximum closure \\(um\\)")
+
+# Bad input: exit status 1 and a message naming the cause, never a crash.
+function(grainczm_expect_error name regex)
+  add_test(NAME cli.${name} COMMAND grainczm ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES
+    WILL_FAIL TRUE)
+  add_test(NAME cli.${name}.message COMMAND grainczm ${ARGN})
+  set_tests_properties(cli.${name}.message PROPERTIES
+    PASS_REGULAR_EXPRESSION "grainczm: error: .*${regex}")
+endfunction()
+grainczm_expect_error(missing_file "does not exist"
+  law ${CMAKE_SOURCE_DIR}/tests/cli/no_such_file.prm)
+grainczm_expect_error(unknown_command "Unknown command 'mesch'"
+  mesch ${CMAKE_SOURCE_DIR}/prm/law_demo.prm)
+grainczm_expect_error(bad_interface_type "Interface type = 11 does not exist"
+  law ${CMAKE_SOURCE_DIR}/tests/cli/bad_interface_type.prm)
+grainczm_expect_error(bad_rule "Softening length rule"
+  law ${CMAKE_SOURCE_DIR}/tests/cli/bad_rule.prm)
+
+add_test(NAME format COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_format.sh)
