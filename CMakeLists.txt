@@ -35,3 +35,8 @@ deal_ii_setup_target(benchmark_law)
 
 enable_testing()
 add_subdirectory(tests)
+
+# The interface law is the innermost kernel of every assembly and explicit
+# step (doc/performance.md): compile it with full optimisation.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/source/cohesive_law/cohesive_law.cc
+  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3;-fno-math-errno;-fno-trapping-math>")

@@ -125,6 +125,7 @@ namespace grainczm
     Law<dim>::Law(const InterfaceProperties &properties)
         : props(properties)
         , peak_opening(properties.peak_opening())
+        , inverse_peak_opening(1. / peak_opening)
         , mode_I_softening_length(properties.mode_I_softening_length())
         , tan_friction(std::tan(properties.friction_angle))
         , tan_residual_friction(std::tan(properties.residual_friction_angle))
@@ -161,7 +162,7 @@ namespace grainczm
       // Tension: the undamaged normal envelope, capped at the tension
       // cut-off f_t once the peak is passed (Fig. 5).
       if (value(u) <= peak_opening)
-        return -props.normal_stiffness * u * exp(-u / peak_opening);
+        return -props.normal_stiffness * u * exp(-u * inverse_peak_opening);
       return Number(-props.tensile_strength);
     }
 
@@ -200,7 +201,7 @@ namespace grainczm
       Number f_res = props.residual_cohesion + sigma_c * tan_residual_friction;
       if (value(f_res) < 0)
         f_res = 0.;
-      const Number s_p = euler * f_sh / k_s; // eq. (10)
+      const Number s_p = f_sh * (euler / k_s); // eq. (10)
       // Needed only past the shear peak or inside a damage surface.
       Number L_II = 1.;
       if (value(slip) > value(s_p) || committed.max_damage > 0)
@@ -211,7 +212,7 @@ namespace grainczm
       // Trial damage, eqs. (6)-(8); a mode counts only past its own peak.
       Number D_I = 0., D_II = 0., D_trial = 0.;
       if (value(u) > u_p)
-        D_I = (u - u_p) / L_I;
+        D_I = (u - u_p) * (1. / L_I);
       if (value(slip) > value(s_p))
         D_II = (slip - s_p) / L_II;
       if (value(D_I) > 0 || value(D_II) > 0)
@@ -223,7 +224,7 @@ namespace grainczm
       // strength once the peak is passed. For shear: tau_0(s) = g(|s|) s.
       const auto normal_envelope = [&](const Number &opening) -> Number {
         if (value(opening) <= u_p)
-          return k_n * opening * exp(-opening / u_p);
+          return k_n * opening * exp(-opening * inverse_peak_opening);
         return Number(f_t);
       };
       const auto shear_envelope_factor =

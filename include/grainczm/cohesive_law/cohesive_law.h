@@ -106,6 +106,7 @@ namespace grainczm
       InterfaceProperties props;
       // Quantities that do not depend on the state, computed once.
       double peak_opening;
+      double inverse_peak_opening;
       double mode_I_softening_length;
       double tan_friction;
       double tan_residual_friction;
