@@ -4,6 +4,7 @@
 
 #include <grainczm/base/exceptions.h>
 #include <grainczm/base/parameter_file.h>
+#include <grainczm/base/parameter_listing.h>
 #include <grainczm/commands/commands.h>
 
 #include <iostream>
@@ -54,7 +55,7 @@ main(int argc, char **argv)
           const auto              &command = grainczm::Commands::find(args[1]);
           dealii::ParameterHandler prm;
           command.declare_defaults(prm);
-          prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+          grainczm::print_parameter_listing(prm, std::cout);
           return 0;
         }
       const auto &command = grainczm::Commands::find(args[0]);

@@ -23,7 +23,7 @@ set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "law +drive")
 
 add_test(NAME cli.print_parameters COMMAND grainczm --print-parameters law)
 set_tests_properties(cli.print_parameters PROPERTIES
-  PASS_REGULAR_EXPRESSION "Maximum closure \\(um\\)")
+  PASS_REGULAR_EXPRESSION "Allowed: \\[Double 0...1 \\(inclusive\\)\\]\n  set Closure linearization ratio = 0.95")
 
 # Bad input: exit status 1 and a message naming the cause, never a crash.
 function(grainczm_expect_error name regex)

@@ -113,7 +113,7 @@ namespace grainczm
       {
         // Point at the file and line the user wrote, not at the inlined text.
         std::string      message = user_message(error);
-        const std::regex location("Line <([0-9]+)> of file <[^>]*>");
+        const std::regex location("Line <([0-9]+)> of file <[^>:]*>?");
         std::smatch      match;
         if (std::regex_search(message, match, location))
           {

@@ -176,10 +176,10 @@ namespace grainczm
                             "Poisson's ratio nu of the grain, in (-1, 0.5) "
                             "(Table 1). Required.",
                             required);
-          prm.declare_entry("Mode I fracture toughness (MPa m^0.5)",
+          prm.declare_entry("Mode I fracture toughness (MPa m^1/2)",
                             "1",
                             Patterns::Double(0),
-                            "K_Ic, in MPa m^0.5 (Table 1); G_Ic = K_Ic^2/E, "
+                            "K_Ic, in MPa m^1/2 (Table 1); G_Ic = K_Ic^2/E, "
                             "eq. (15). Required.",
                             required);
           prm.leave_subsection();
@@ -313,7 +313,7 @@ namespace grainczm
             prm.get_double("Young's modulus (GPa)") * GPa;
           mineral.poisson_ratio = prm.get_double("Poisson's ratio");
           mineral.fracture_toughness =
-            prm.get_double("Mode I fracture toughness (MPa m^0.5)") * MPa;
+            prm.get_double("Mode I fracture toughness (MPa m^1/2)") * MPa;
           prm.leave_subsection();
 
           const std::string where = "Materials/" + mineral_section(name) + "/";
@@ -329,7 +329,7 @@ namespace grainczm
                              format(mineral.poisson_ratio) + ".");
           if (!(mineral.fracture_toughness > 0))
             throw InputError(
-              where + "Mode I fracture toughness (MPa m^0.5) must be > 0.");
+              where + "Mode I fracture toughness (MPa m^1/2) must be > 0.");
           total_abundance += mineral.abundance;
           minerals.push_back(mineral);
         }
