@@ -47,10 +47,12 @@ def main(directory):
     t = [i / (n - 1) for i in range(n)]
     ax.plot(t, mpa(mixed["normal_traction_Pa"]), label="normal")
     ax.plot(t, mpa(mixed["shear_traction_Pa"]), label="shear")
-    ax.plot(t, mixed["damage"], "k:", label="damage D [-]")
     ax.set(title="Mixed mode: proportional path (eq. 8)",
            xlabel="path parameter [-]", ylabel="traction [MPa]")
-    ax.legend()
+    ax.legend(loc="upper center")
+    damage_axis = ax.twinx()
+    damage_axis.plot(t, mixed["damage"], "k:")
+    damage_axis.set(ylabel="damage D [-] (dotted)", ylim=(0, 1.05))
 
     cycle = read(directory, "unload_reload")
     ax = axes[1, 0]

@@ -210,6 +210,36 @@ TEST(CohesiveLaw, ModeIIUnderConstantCompression)
     }
 }
 
+// Numerics notes section 1: on a path proportional in (D_I, D_II) at angle
+// theta, both modes past their peaks, the softening branch dissipates
+// G_I cos(theta) + G_II sin(theta) with the energy-consistent length (exact
+// here: in tension f_sh is constant past u_p and f_res = 0).
+TEST(CohesiveLaw, ProportionalMixedModeDissipation)
+{
+  const auto   p = type_1(SofteningLengthRule::energy_consistent);
+  const Law<2> law(p);
+  const double u_p = p.peak_opening(), L_I = p.mode_I_softening_length();
+  const double sigma_cutoff = -p.tensile_strength;
+  const double s_p          = p.peak_slip(sigma_cutoff);
+  const double L_II         = p.mode_II_softening_length(sigma_cutoff);
+  for (const double theta : {M_PI / 6, M_PI / 4, M_PI / 3})
+    {
+      PointDriver<2> driver(law);
+      driver.move_to(jump(u_p, 0.), 2000);  // to the tensile peak
+      driver.move_to(jump(u_p, s_p), 2000); // to the shear peak, in tension
+      ASSERT_LT(driver.history().max_damage, 1e-12); // at both peaks
+      const double before = driver.records().back().work;
+      driver.move_to(jump(u_p + 1.2 * L_I * std::cos(theta),
+                          s_p + 1.2 * L_II * std::sin(theta)),
+                     40000);
+      const double softening = driver.records().back().work - before;
+      const double expected =
+        p.mode_I_energy * std::cos(theta) + p.mode_II_energy * std::sin(theta);
+      EXPECT_NEAR(softening, expected, 1e-3 * expected) << "theta " << theta;
+      EXPECT_EQ(driver.history().crack_state(), CrackState::broken_mixed);
+    }
+}
+
 TEST(CohesiveLaw, UnloadReloadFollowsSecantAndDamageStays)
 {
   const auto       p = type_1();
