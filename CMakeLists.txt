@@ -22,6 +22,11 @@ target_include_directories(grainczm_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(grainczm_lib PUBLIC
   GRAINCZM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 deal_ii_setup_target(grainczm_lib)
+# gmsh's C++ API (Debian: libgmsh-dev) meshes the grain structures.
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+target_include_directories(grainczm_lib PRIVATE ${GMSH_INCLUDE_DIR})
+target_link_libraries(grainczm_lib ${GMSH_LIBRARY})
 
 add_executable(grainczm ${CMAKE_SOURCE_DIR}/source/main.cc)
 target_link_libraries(grainczm grainczm_lib)

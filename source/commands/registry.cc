@@ -18,7 +18,13 @@ namespace grainczm
          "drive one interface point along opening, shear, mixed, "
          "unload-reload and compression paths; write CSV and PNG curves",
          &declare_law_defaults,
-         &run_law}};
+         &run_law},
+        {"mesh",
+         "generate a Voronoi/Laguerre grain structure of the specimen, mesh "
+         "it with gmsh, duplicate the grain-boundary nodes, write .msh, VTU "
+         "and pictures",
+         &declare_mesh_defaults,
+         &run_mesh}};
       return commands;
     }
 

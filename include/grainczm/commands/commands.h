@@ -40,6 +40,11 @@ namespace grainczm
     run_materials(const ParameterFile &file);
 
     void
+    declare_mesh_defaults(dealii::ParameterHandler &prm);
+    void
+    run_mesh(const ParameterFile &file);
+
+    void
     declare_law_defaults(dealii::ParameterHandler &prm);
     void
     run_law(const ParameterFile &file);

@@ -1,0 +1,251 @@
+#include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <grainczm/base/exceptions.h>
+#include <grainczm/materials/material_library.h>
+#include <grainczm/mesh/grain_mesh_reader.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+namespace grainczm
+{
+  namespace Mesh
+  {
+    namespace
+    {
+      // $PhysicalNames of an MSH file: (dim, tag) -> name.
+      std::map<std::pair<int, int>, std::string>
+      physical_names(const std::string &text)
+      {
+        std::map<std::pair<int, int>, std::string> names;
+        const auto start = text.find("$PhysicalNames");
+        if (start == std::string::npos)
+          return names;
+        std::istringstream in(text.substr(start + 14));
+        unsigned int       n = 0;
+        in >> n;
+        for (unsigned int i = 0; i < n && in; ++i)
+          {
+            int         dim, tag;
+            std::string rest;
+            in >> dim >> tag;
+            std::getline(in, rest);
+            const auto first = rest.find('"'), last = rest.rfind('"');
+            if (first != std::string::npos && last > first)
+              names[{dim, tag}] = rest.substr(first + 1, last - first - 1);
+          }
+        return names;
+      }
+
+      unsigned int
+      find_root(std::vector<unsigned int> &parent, unsigned int i)
+      {
+        while (parent[i] != i)
+          i = parent[i] = parent[parent[i]];
+        return i;
+      }
+    } // namespace
+
+    GrainMeshData
+    read_grain_mesh(const std::string                &file,
+                    const Materials::MaterialLibrary &materials,
+                    dealii::Triangulation<2>         &triangulation)
+    {
+      std::ifstream in(file);
+      if (!in)
+        throw InputError("Cannot read the mesh file '" + file +
+                         "': it does not exist or is not readable.");
+      std::stringstream buffer;
+      buffer << in.rdbuf();
+      const std::string text = buffer.str();
+      if (text.find("$MeshFormat") == std::string::npos ||
+          text.find("$EndElements") == std::string::npos)
+        throw InputError("The mesh file '" + file +
+                         "' is not a complete gmsh MSH file (no $MeshFormat or "
+                         "no $EndElements: truncated?).");
+      const auto names = physical_names(text);
+
+      dealii::GridIn<2> grid_in;
+      grid_in.attach_triangulation(triangulation);
+      try
+        {
+          std::istringstream stream(text);
+          grid_in.read_msh(stream);
+        }
+      catch (const std::exception &error)
+        {
+          triangulation.clear();
+          throw InputError(
+            "The mesh file '" + file +
+            "' could not be read as a 2D mesh of quadrilaterals: it is "
+            "corrupt, truncated or of an unsupported kind.");
+        }
+
+      GrainMeshData      data;
+      const unsigned int n_cells = triangulation.n_active_cells();
+
+      // Minerals: material id = physical surface tag, mapped by name.
+      std::map<unsigned int, unsigned int> mineral_of_tag;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          const unsigned int tag = cell->material_id();
+          if (mineral_of_tag.count(tag))
+            continue;
+          const auto name = names.find({2, static_cast<int>(tag)});
+          if (name == names.end())
+            throw InputError(
+              "The mesh file '" + file + "': physical surface " +
+              std::to_string(tag) +
+              " has no name; each body must be a physical surface "
+              "named after its mineral (meshes/README.md).");
+          mineral_of_tag[tag] = materials.mineral_index(name->second);
+        }
+      for (const auto &cell : triangulation.active_cell_iterators())
+        cell->set_material_id(mineral_of_tag.at(cell->material_id()));
+
+      // Grains: cells connected through shared vertices.
+      std::vector<unsigned int> parent(n_cells);
+      std::iota(parent.begin(), parent.end(), 0);
+      std::vector<int> vertex_cell(triangulation.n_vertices(), -1);
+      for (const auto &cell : triangulation.active_cell_iterators())
+        for (const unsigned int v : cell->vertex_indices())
+          {
+            int &owner = vertex_cell[cell->vertex_index(v)];
+            if (owner < 0)
+              owner = cell->active_cell_index();
+            else
+              {
+                const unsigned int a = find_root(parent, owner);
+                const unsigned int b =
+                  find_root(parent, cell->active_cell_index());
+                parent[std::max(a, b)] = std::min(a, b);
+              }
+          }
+      data.cell_grain.resize(n_cells);
+      std::map<unsigned int, unsigned int> grain_of_root;
+      for (unsigned int c = 0; c < n_cells; ++c)
+        {
+          const unsigned int root = find_root(parent, c);
+          if (!grain_of_root.count(root))
+            grain_of_root[root] = grain_of_root.size();
+          data.cell_grain[c] = grain_of_root[root];
+        }
+      data.n_grains = grain_of_root.size();
+
+      // Pair the faces that lie on a grain boundary by their coordinates.
+      const auto   box = dealii::GridTools::compute_bounding_box(triangulation);
+      const double size = box.get_boundary_points().first.distance(
+        box.get_boundary_points().second);
+      const double tolerance = 1e-9 * size;
+      const auto   key       = [&](const dealii::Point<2> &p) {
+        return std::make_pair(std::llround(p[0] / tolerance),
+                              std::llround(p[1] / tolerance));
+      };
+      std::map<std::pair<std::pair<long long, long long>,
+                         std::pair<long long, long long>>,
+               std::vector<std::pair<unsigned int, unsigned int>>>
+                                                                  faces_at;
+      std::vector<dealii::Triangulation<2>::active_cell_iterator> cells(
+        n_cells);
+      data.area            = 0;
+      data.boundary_length = 0;
+      double enclosed      = 0;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          cells[cell->active_cell_index()] = cell;
+          data.area += cell->measure();
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              {
+                const auto a = key(cell->face(f)->vertex(0));
+                const auto b = key(cell->face(f)->vertex(1));
+                faces_at[std::minmax(a, b)].emplace_back(
+                  cell->active_cell_index(), f);
+              }
+        }
+      const unsigned int no_partner = static_cast<unsigned int>(-1);
+      for (const auto &[where, faces] : faces_at)
+        {
+          const auto &first = cells[faces[0].first]->face(faces[0].second);
+          const std::string location =
+            "(" + std::to_string(first->center()[0] * 1e3) + ", " +
+            std::to_string(first->center()[1] * 1e3) + ") mm";
+          if (faces.size() > 2)
+            throw InputError("The mesh file '" + file +
+                             "': " + std::to_string(faces.size()) +
+                             " faces coincide at " + location +
+                             "; bodies overlap or are meshed twice.");
+          if (faces.size() == 1)
+            {
+              if (first->boundary_id() == 0)
+                throw InputError("The mesh file '" + file + "': the face at " +
+                                 location +
+                                 " has no partner face and lies on no named "
+                                 "boundary curve: unmatched interface faces "
+                                 "(the two sides of a grain boundary must be "
+                                 "meshed with the same nodes).");
+              data.boundary_length += first->measure();
+              // Shoelace over the outer boundary, oriented by its cell.
+              const auto   c  = cells[faces[0].first];
+              const auto   v0 = first->vertex(0), v1 = first->vertex(1);
+              const double s         = (v0[0] * v1[1] - v1[0] * v0[1]) / 2;
+              const auto   to_centre = c->center() - first->center();
+              const auto   edge      = v1 - v0;
+              const bool   ccw =
+                (edge[0] * to_centre[1] - edge[1] * to_centre[0]) > 0;
+              enclosed += ccw ? s : -s;
+              continue;
+            }
+          const unsigned int ca = faces[0].first, cb = faces[1].first;
+          if (data.cell_grain[ca] == data.cell_grain[cb])
+            throw InputError("The mesh file '" + file +
+                             "': two faces of one grain coincide at " +
+                             location + ".");
+          InterfacePair pair;
+          pair.cell_a     = ca;
+          pair.face_a     = faces[0].second;
+          pair.cell_b     = cb;
+          pair.face_b     = faces[1].second;
+          const auto fa   = cells[ca]->face(pair.face_a),
+                     fb   = cells[cb]->face(pair.face_b);
+          const bool same = fa->vertex(0).distance(fb->vertex(0)) < tolerance;
+          pair.matching_vertex = same ? std::array<unsigned int, 2>{0, 1} :
+                                        std::array<unsigned int, 2>{1, 0};
+          pair.interface_type =
+            materials.interface_type_between(cells[ca]->material_id(),
+                                             cells[cb]->material_id());
+          pair.length = fa->measure();
+          data.interfaces.push_back(pair);
+          (void)no_partner;
+        }
+      data.interface_length = 0;
+      for (const auto &pair : data.interfaces)
+        data.interface_length += pair.length;
+
+      if (data.interfaces.empty() && data.n_grains == 1)
+        {
+          std::map<unsigned int, unsigned int> minerals;
+          for (const auto &cell : triangulation.active_cell_iterators())
+            ++minerals[cell->material_id()];
+          if (minerals.size() > 1)
+            throw InputError(
+              "The mesh file '" + file +
+              "' is one connected body holding several minerals: "
+              "its grain-boundary nodes are not duplicated, so it "
+              "is not a grain mesh (was it merged by a reader "
+              "that joins coincident nodes?).");
+        }
+      if (std::abs(enclosed - data.area) > 1e-9 * std::abs(enclosed))
+        throw InputError("The mesh file '" + file + "': the cells cover " +
+                         std::to_string(data.area * 1e6) +
+                         " mm^2 but the outer boundary encloses " +
+                         std::to_string(enclosed * 1e6) +
+                         " mm^2: cells overlap or leave gaps.");
+      return data;
+    }
+  } // namespace Mesh
+} // namespace grainczm
