@@ -67,7 +67,7 @@ namespace grainczm
 
       void
       make_directory(const std::filesystem::path &path,
-                       const std::string           &entry)
+                     const std::string           &entry)
       {
         if (path.empty())
           return;
@@ -158,7 +158,7 @@ namespace grainczm
       const std::filesystem::path out_dir(output.directory);
       make_directory(out_dir, "Mesh output/Output directory");
       make_directory(std::filesystem::path(output.mesh_file).parent_path(),
-                       "Mesh output/Mesh file");
+                     "Mesh output/Mesh file");
       {
         std::ofstream resolved(out_dir / "parameters.prm");
         prm.print_parameters(resolved, ParameterHandler::PRM);

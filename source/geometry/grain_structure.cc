@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <map>
 #include <numeric>
@@ -418,6 +420,7 @@ namespace grainczm
               scale[m] *= std::pow(target_fraction[m] / fractions[m], 0.5);
         }
       merge_short_edges();
+      balance_mineral_areas();
     }
 
     double
@@ -728,29 +731,39 @@ namespace grainczm
               else
                 target = {0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1])};
 
-              // Every grain must keep at least three vertices.
-              bool allowed = true;
+              // A tiny triangular grain is collapsed to a point.
+              bool collapsed = false;
               for (const unsigned int g : edge.grain)
-                if (g != dummy && grains_[g].vertices.size() <= 3)
-                  allowed = false;
-              if (!allowed)
-                continue;
-
-              // Merge b into a everywhere.
-              vertices_[a] = target;
-              for (unsigned int g = 0; g < grains_.size(); ++g)
+                if (!collapsed && g != dummy && grains_[g].vertices.size() <= 3)
+                  collapsed = collapse_tiny_grain(g, local);
+              if (collapsed)
                 {
-                  Grain                    &grain = grains_[g];
-                  std::vector<unsigned int> v;
-                  std::vector<bool>         arcs;
-                  for (unsigned int k = 0; k < grain.vertices.size(); ++k)
+                  changed = true;
+                  build_edges();
+                  break;
+                }
+
+              // Merge b into a everywhere. A triangular grain on the edge
+              // degenerates to a segment and disappears (the neighbours'
+              // sides now meet and take its area); every other grain must
+              // keep three vertices.
+              std::vector<std::vector<unsigned int>> new_vertices(
+                grains_.size());
+              std::vector<std::vector<bool>> new_arcs(grains_.size());
+              std::vector<bool>              removed(grains_.size(), false);
+              bool                           allowed = true;
+              for (unsigned int g = 0; g < grains_.size() && allowed; ++g)
+                {
+                  std::vector<unsigned int> &v    = new_vertices[g];
+                  std::vector<bool>         &arcs = new_arcs[g];
+                  const auto                &old  = grains_[g].vertices;
+                  for (unsigned int k = 0; k < old.size(); ++k)
                     {
-                      const unsigned int id =
-                        grain.vertices[k] == b ? a : grain.vertices[k];
+                      const unsigned int id = old[k] == b ? a : old[k];
                       if (!v.empty() && v.back() == id)
                         {
-                          // The collapsed side disappears; an arc survives
-                          // only if the remaining side is the arc.
+                          // The collapsed side disappears; the side that
+                          // remains keeps its own arc flag.
                           arcs.back() = arc_after[g][k];
                           continue;
                         }
@@ -762,13 +775,202 @@ namespace grainczm
                       v.pop_back();
                       arcs.pop_back();
                     }
-                  grain.vertices = v;
-                  arc_after[g]   = arcs;
+                  if (v.size() < 3)
+                    {
+                      if (g == edge.grain[0] || g == edge.grain[1])
+                        removed[g] = true;
+                      else
+                        allowed = false;
+                    }
+                }
+              if (!allowed)
+                continue;
+              vertices_[a] = target;
+              for (unsigned int g = grains_.size(); g-- > 0;)
+                if (removed[g])
+                  {
+                    grains_.erase(grains_.begin() + g);
+                    arc_after.erase(arc_after.begin() + g);
+                    new_vertices.erase(new_vertices.begin() + g);
+                    new_arcs.erase(new_arcs.begin() + g);
+                  }
+              for (unsigned int g = 0; g < grains_.size(); ++g)
+                {
+                  grains_[g].vertices = new_vertices[g];
+                  arc_after[g]        = new_arcs[g];
                 }
               changed = true;
               build_edges();
               break; // edges were rebuilt: restart the scan
             }
+        }
+    }
+
+    bool
+    GrainStructure::collapse_tiny_grain(const unsigned int g,
+                                        const double       local_size)
+    {
+      const Grain &grain = grains_[g];
+      if (grain.vertices.size() != 3)
+        return false;
+      const Point  centre    = {specimen_.diameter / 2, specimen_.diameter / 2};
+      const double size      = specimen_.shape == Specimen::Shape::disc ?
+                                 specimen_.diameter :
+                                 std::max(specimen_.width, specimen_.height);
+      const double tolerance = 1e-9 * size;
+      // Tiny: no side longer than three times the merge threshold.
+      for (unsigned int k = 0; k < 3; ++k)
+        if (distance(vertices_[grain.vertices[k]],
+                     vertices_[grain.vertices[(k + 1) % 3]]) >
+            3 * parameters_.minimum_edge_fraction * local_size)
+          return false;
+      const auto on_boundary = [&](const Point &p) {
+        if (specimen_.shape == Specimen::Shape::disc)
+          return std::abs(distance(p, centre) - specimen_.diameter / 2) <
+                 tolerance;
+        return std::abs(p[0]) < tolerance || std::abs(p[1]) < tolerance ||
+               std::abs(p[0] - specimen_.width) < tolerance ||
+               std::abs(p[1] - specimen_.height) < tolerance;
+      };
+      std::vector<Point> boundary_points;
+      for (const unsigned int v : grain.vertices)
+        if (on_boundary(vertices_[v]))
+          boundary_points.push_back(vertices_[v]);
+      const unsigned int n_boundary = boundary_points.size();
+      Point              target     = {0., 0.};
+      if (n_boundary == 1)
+        target = boundary_points[0];
+      else if (n_boundary == 2)
+        {
+          // Two points on the outer boundary: keep the grain's trace on it
+          // as a single point, a corner if one of them is.
+          const Point &a = boundary_points[0], &b = boundary_points[1];
+          const auto   is_corner = [&](const Point &p) {
+            return specimen_.shape == Specimen::Shape::rectangle &&
+                   (std::abs(p[0]) < tolerance ||
+                    std::abs(p[0] - specimen_.width) < tolerance) &&
+                   (std::abs(p[1]) < tolerance ||
+                    std::abs(p[1] - specimen_.height) < tolerance);
+          };
+          if (is_corner(a) && is_corner(b))
+            return false;
+          if (is_corner(a) || is_corner(b))
+            target = is_corner(a) ? a : b;
+          else
+            {
+              target = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
+              if (specimen_.shape == Specimen::Shape::disc)
+                {
+                  const double r = distance(target, centre);
+                  target         = {centre[0] + (target[0] - centre[0]) *
+                                                  specimen_.diameter / 2 / r,
+                                    centre[1] + (target[1] - centre[1]) *
+                                                  specimen_.diameter / 2 / r};
+                }
+              else if (std::abs(a[0] - b[0]) > tolerance &&
+                       std::abs(a[1] - b[1]) > tolerance)
+                return false; // on two different sides
+            }
+        }
+      else if (n_boundary > 2)
+        return false;
+      if (n_boundary == 0)
+        for (const unsigned int v : grain.vertices)
+          {
+            target[0] += vertices_[v][0] / 3;
+            target[1] += vertices_[v][1] / 3;
+          }
+      const unsigned int keep   = grain.vertices[0];
+      const auto         mapped = [&](const unsigned int v) {
+        return std::find(grain.vertices.begin(), grain.vertices.end(), v) !=
+                   grain.vertices.end() ?
+                         keep :
+                         v;
+      };
+      // The neighbours must keep three distinct vertices each.
+      for (unsigned int other = 0; other < grains_.size(); ++other)
+        if (other != g)
+          {
+            std::set<unsigned int> distinct;
+            for (const unsigned int v : grains_[other].vertices)
+              distinct.insert(mapped(v));
+            if (distinct.size() < 3)
+              return false;
+          }
+      const std::vector<unsigned int> removed = grain.vertices;
+      for (unsigned int other = 0; other < grains_.size(); ++other)
+        {
+          if (other == g)
+            continue;
+          std::vector<unsigned int> v;
+          std::vector<bool>         arcs;
+          const auto               &old = grains_[other].vertices;
+          for (unsigned int k = 0; k < old.size(); ++k)
+            {
+              const unsigned int id = mapped(old[k]);
+              if (!v.empty() && v.back() == id)
+                {
+                  arcs.back() = arc_after[other][k];
+                  continue;
+                }
+              v.push_back(id);
+              arcs.push_back(arc_after[other][k]);
+            }
+          while (v.size() > 1 && v.front() == v.back())
+            {
+              v.pop_back();
+              arcs.pop_back();
+            }
+          grains_[other].vertices = v;
+          arc_after[other]        = arcs;
+        }
+      vertices_[keep] = target;
+      grains_.erase(grains_.begin() + g);
+      arc_after.erase(arc_after.begin() + g);
+      (void)removed;
+      return true;
+    }
+
+    void
+    GrainStructure::balance_mineral_areas()
+    {
+      // Move single grains from the mineral most above its target area to
+      // the one most below it, each time the grain whose area best fits the
+      // imbalance, while the largest deviation shrinks.
+      double total = 0;
+      for (const auto &g : grains_)
+        total += g.area;
+      for (unsigned int iteration = 0; iteration < grains_.size(); ++iteration)
+        {
+          const std::vector<double> fractions = area_fractions();
+          unsigned int              over = 0, under = 0;
+          double                    worst = 0;
+          for (unsigned int m = 0; m < fractions.size(); ++m)
+            {
+              if (fractions[m] - target_fraction[m] >
+                  fractions[over] - target_fraction[over])
+                over = m;
+              if (target_fraction[m] - fractions[m] >
+                  target_fraction[under] - fractions[under])
+                under = m;
+              worst =
+                std::max(worst, std::abs(fractions[m] - target_fraction[m]));
+            }
+          if (worst < 0.002 || over == under)
+            break;
+          const double wanted =
+            total * std::min(fractions[over] - target_fraction[over],
+                             target_fraction[under] - fractions[under]);
+          unsigned int best = grains_.size();
+          for (unsigned int g = 0; g < grains_.size(); ++g)
+            if (grains_[g].mineral == over &&
+                (best == grains_.size() ||
+                 std::abs(grains_[g].area - wanted) <
+                   std::abs(grains_[best].area - wanted)))
+              best = g;
+          if (best == grains_.size() || grains_[best].area > 2 * wanted)
+            break;
+          grains_[best].mineral = under;
         }
     }
 

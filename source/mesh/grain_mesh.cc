@@ -226,8 +226,9 @@ namespace grainczm
             size[v] = std::min(size[v], h);
         }
       for (unsigned int v = 0; v < vertices.size(); ++v)
-        gmsh::model::geo::addPoint(
-          vertices[v][0], vertices[v][1], 0, size[v], v + 1);
+        if (size[v] < 1e300) // vertices of collapsed grains are unused
+          gmsh::model::geo::addPoint(
+            vertices[v][0], vertices[v][1], 0, size[v], v + 1);
       const int centre = vertices.size() + 1;
       if (specimen.shape == Geometry::Specimen::Shape::disc)
         gmsh::model::geo::addPoint(
@@ -265,9 +266,13 @@ namespace grainczm
           // these geometries; frontal-Delaunay + blossom recombination works.
           gmsh::option::setNumber("Mesh.Algorithm", 6);
           gmsh::option::setNumber("Mesh.RecombineAll", 1);
-          gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 1); // blossom
-          // Split what recombination leaves so that every element is a quad.
-          gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 1);
+          // Blossom full-quad recombination: every element a quadrilateral
+          // without the 4x subdivision (3-4x fewer cells, better quality).
+          gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 3);
+          gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 0);
+          // The topology optimisation after recombination costs 10x the
+          // meshing time on ~2000 small surfaces for little gain.
+          gmsh::option::setNumber("Mesh.RecombineOptimizeTopology", 0);
         }
       else
         gmsh::option::setNumber("Mesh.Algorithm", 6);

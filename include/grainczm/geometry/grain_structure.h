@@ -157,6 +157,13 @@ namespace grainczm
       assign_minerals(const std::vector<unsigned int> &seed_minerals);
       void
       merge_short_edges();
+      /// Collapses grain @p g to a point if it is a tiny triangle; false if
+      /// it is not, or if a neighbour would degenerate.
+      bool
+      collapse_tiny_grain(const unsigned int g, const double local_size);
+      /// Reassigns single grains so that the area fractions match Table 1.
+      void
+      balance_mineral_areas();
       void
       build_edges();
 
