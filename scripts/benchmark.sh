@@ -8,3 +8,10 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 echo "date: $(date -u +%Y-%m-%d)  commit: $(git rev-parse --short HEAD 2> /dev/null || echo none)"
 echo
 ./build/benchmark_law prm/benchmarks/law.prm
+
+echo
+echo "grain meshes: tessellate + mesh with gmsh + duplicate + read into deal.II"
+for f in 2 1.4 1; do
+  /usr/bin/time -f "  wall %e s, peak memory %M KB" ./build/grainczm mesh \
+    prm/benchmarks/mesh_ucs_factor_$f.prm 2>&1 | grep -E "^Grain structure|^Mesh:|quality|^Time|wall"
+done

@@ -4,9 +4,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-foreach(name test_cohesive_law test_materials)
+foreach(name test_cohesive_law test_materials test_grain_mesh)
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} grainczm_lib GTest::gtest_main)
+  target_link_libraries(${name} grainczm_lib GTest::gtest_main ${GMSH_LIBRARY})
+  target_include_directories(${name} PRIVATE ${GMSH_INCLUDE_DIR})
   deal_ii_setup_target(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
@@ -17,6 +18,14 @@ add_test(NAME cli.law_demo
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.law_demo PROPERTIES
   PASS_REGULAR_EXPRESSION "opening: +peak 35 MPa \\(f_t = 35\\)")
+
+# The grain mesher end to end on a small specimen: the mesh read back holds
+# exactly the tessellation's grain boundaries (checked inside the command).
+add_test(NAME cli.mesh_small
+  COMMAND grainczm mesh ${CMAKE_SOURCE_DIR}/tests/cli/mesh_small.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.mesh_small PROPERTIES
+  PASS_REGULAR_EXPRESSION "Mesh: [0-9]+ cells, [0-9]+ nodes .*interface segments over")
 
 add_test(NAME cli.help COMMAND grainczm --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "law +drive")
@@ -42,5 +51,8 @@ grainczm_expect_error(bad_interface_type "Interface type = 11 does not exist"
   law ${CMAKE_SOURCE_DIR}/tests/cli/bad_interface_type.prm)
 grainczm_expect_error(bad_rule "Softening length rule"
   law ${CMAKE_SOURCE_DIR}/tests/cli/bad_rule.prm)
+
+grainczm_expect_error(mesh_grain_too_large "larger than half the specimen"
+  mesh ${CMAKE_SOURCE_DIR}/tests/cli/mesh_grain_too_large.prm)
 
 add_test(NAME format COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_format.sh)
