@@ -286,6 +286,31 @@ TEST(GrainMesh, EveryGrainBoundarySegmentPairedOnce)
     }
 }
 
+TEST(GrainMesh, TrianglesAsAnOption)
+{
+  const Geometry::GrainStructure structure(rectangle(8, 12),
+                                           tessellation(6),
+                                           lac_du_bonnet());
+  auto                           parameters = mesh_parameters();
+  parameters.element_type = Mesh::MeshParameters::ElementType::triangle;
+  const Mesh::GrainMesh mesh =
+    Mesh::mesh_grain_structure(structure, parameters);
+  EXPECT_EQ(mesh.nodes_per_cell, 3u);
+  const std::string path = ::testing::TempDir() + "triangles.msh";
+  {
+    std::ofstream out(path);
+    mesh.write_msh(out, lac_du_bonnet());
+  }
+  dealii::Triangulation<2> triangulation;
+  const auto data = Mesh::read_grain_mesh(path, lac_du_bonnet(), triangulation);
+  EXPECT_EQ(data.interfaces.size(), mesh.interface_segments.size());
+  EXPECT_NEAR(data.interface_length,
+              structure.interface_length(),
+              1e-9 * structure.interface_length());
+  for (const auto &cell : triangulation.active_cell_iterators())
+    EXPECT_EQ(cell->n_vertices(), 3u);
+}
+
 TEST(GrainMesh, SameSeedSameBytesOtherSeedOtherMesh)
 {
   const auto make = [](const unsigned int seed, const std::string &name) {

@@ -183,6 +183,10 @@ TEST(Materials, BadInputIsRejectedWithTheEntryNamed)
     {"set Minerals                          = Biotite, Biotite",
      "set Minerals                          = Biotite, Quartz",
      "is already interface type 9"},
+    // a negative grain size
+    {"set Grain size (mm)                       = 1.5",
+     "set Grain size (mm)                       = -1.5",
+     "Grain size (mm)"},
     // a Poisson's ratio of 0.5
     {"set Poisson's ratio                       = 0.08",
      "set Poisson's ratio                       = 0.5",
