@@ -106,6 +106,18 @@ namespace grainczm
         }
       for (const auto &cell : triangulation.active_cell_iterators())
         cell->set_material_id(mineral_of_tag.at(cell->material_id()));
+      return analyse_grain_mesh(triangulation,
+                                materials,
+                                "The mesh file '" + file + "'");
+    }
+
+    GrainMeshData
+    analyse_grain_mesh(const dealii::Triangulation<2>   &triangulation,
+                       const Materials::MaterialLibrary &materials,
+                       const std::string                &name)
+    {
+      GrainMeshData      data;
+      const unsigned int n_cells = triangulation.n_active_cells();
 
       // Grains: cells connected through shared vertices.
       std::vector<unsigned int> parent(n_cells);
@@ -175,15 +187,13 @@ namespace grainczm
             "(" + std::to_string(first->center()[0] * 1e3) + ", " +
             std::to_string(first->center()[1] * 1e3) + ") mm";
           if (faces.size() > 2)
-            throw InputError("The mesh file '" + file +
-                             "': " + std::to_string(faces.size()) +
+            throw InputError(name + ": " + std::to_string(faces.size()) +
                              " faces coincide at " + location +
                              "; bodies overlap or are meshed twice.");
           if (faces.size() == 1)
             {
               if (first->boundary_id() == 0)
-                throw InputError("The mesh file '" + file + "': the face at " +
-                                 location +
+                throw InputError(name + ": the face at " + location +
                                  " has no partner face and lies on no named "
                                  "boundary curve: unmatched interface faces "
                                  "(the two sides of a grain boundary must be "
@@ -202,8 +212,7 @@ namespace grainczm
             }
           const unsigned int ca = faces[0].first, cb = faces[1].first;
           if (data.cell_grain[ca] == data.cell_grain[cb])
-            throw InputError("The mesh file '" + file +
-                             "': two faces of one grain coincide at " +
+            throw InputError(name + ": two faces of one grain coincide at " +
                              location + ".");
           InterfacePair pair;
           pair.cell_a     = ca;
@@ -233,14 +242,13 @@ namespace grainczm
             ++minerals[cell->material_id()];
           if (minerals.size() > 1)
             throw InputError(
-              "The mesh file '" + file +
-              "' is one connected body holding several minerals: "
-              "its grain-boundary nodes are not duplicated, so it "
-              "is not a grain mesh (was it merged by a reader "
-              "that joins coincident nodes?).");
+              name + " is one connected body holding several minerals: "
+                     "its grain-boundary nodes are not duplicated, so it "
+                     "is not a grain mesh (was it merged by a reader "
+                     "that joins coincident nodes?).");
         }
       if (std::abs(enclosed - data.area) > 1e-9 * std::abs(enclosed))
-        throw InputError("The mesh file '" + file + "': the cells cover " +
+        throw InputError(name + ": the cells cover " +
                          std::to_string(data.area * 1e6) +
                          " mm^2 but the outer boundary encloses " +
                          std::to_string(enclosed * 1e6) +

@@ -62,6 +62,15 @@ namespace grainczm
     read_grain_mesh(const std::string                &file,
                     const Materials::MaterialLibrary &materials,
                     dealii::Triangulation<2>         &triangulation);
+    /**
+     * The grain and interface analysis of read_grain_mesh() for a
+     * triangulation built otherwise (material id = mineral index): grains,
+     * interface pairs and all checks. @p name starts every error message.
+     */
+    GrainMeshData
+    analyse_grain_mesh(const dealii::Triangulation<2>   &triangulation,
+                       const Materials::MaterialLibrary &materials,
+                       const std::string                &name);
   } // namespace Mesh
 } // namespace grainczm
 
