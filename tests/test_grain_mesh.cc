@@ -71,6 +71,7 @@ namespace
     p.seed                  = seed;
     p.grain_size_factor     = factor;
     p.minimum_edge_fraction = 0.1;
+    p.minimum_roundness     = 0.2;
     return p;
   }
 

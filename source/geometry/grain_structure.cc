@@ -252,6 +252,13 @@ namespace grainczm
                         Patterns::Double(0),
                         "Multiplies Table 1's grain sizes [-]: values > 1 "
                         "give fewer, larger grains (fast test specimens).");
+      prm.declare_entry("Minimum roundness",
+                        "0.2",
+                        Patterns::Double(0, 0.7),
+                        "Grains whose roundness 4 pi A / P^2 (1 for a disc, "
+                        "0.6 for an equilateral triangle) is below this are "
+                        "slivers and join their neighbour across their "
+                        "longest edge [-].");
       prm.declare_entry("Minimum edge fraction",
                         "0.1",
                         Patterns::Double(0, 0.5),
@@ -269,6 +276,7 @@ namespace grainczm
       seed                  = prm.get_integer("Random seed");
       grain_size_factor     = prm.get_double("Grain size factor");
       minimum_edge_fraction = prm.get_double("Minimum edge fraction");
+      minimum_roundness     = prm.get_double("Minimum roundness");
       prm.leave_subsection();
       if (!(grain_size_factor > 0))
         throw InputError("Grain structure/Grain size factor must be > 0.");
@@ -420,7 +428,77 @@ namespace grainczm
               scale[m] *= std::pow(target_fraction[m] / fractions[m], 0.5);
         }
       merge_short_edges();
+      absorb_slivers();
       balance_mineral_areas();
+    }
+
+    void
+    GrainStructure::absorb_slivers()
+    {
+      // A sliver (roundness 4 pi A / P^2 below the limit) joins the
+      // neighbour across its longest grain-boundary edge: the shared edge
+      // is removed and the two polygons become one.
+      bool changed = true;
+      while (changed)
+        {
+          changed = false;
+          for (unsigned int g = 0; g < grains_.size() && !changed; ++g)
+            {
+              const Grain &grain     = grains_[g];
+              double       perimeter = 0;
+              for (const unsigned int e : grain.edges)
+                perimeter += edge_length(e);
+              if (4 * M_PI * grain.area / (perimeter * perimeter) >=
+                  parameters_.minimum_roundness)
+                continue;
+              unsigned int longest = dummy;
+              for (const unsigned int e : grain.edges)
+                if (edges_[e].grain[1] != dummy &&
+                    (longest == dummy || edge_length(e) > edge_length(longest)))
+                  longest = e;
+              if (longest == dummy)
+                continue;
+              const unsigned int other = edges_[longest].grain[0] == g ?
+                                           edges_[longest].grain[1] :
+                                           edges_[longest].grain[0];
+              // Only a single shared edge gives a simple union.
+              unsigned int n_shared = 0;
+              for (const unsigned int e : grain.edges)
+                if (edges_[e].grain[0] == other || edges_[e].grain[1] == other)
+                  ++n_shared;
+              if (n_shared != 1)
+                continue;
+              // Rotate both vertex lists so that the shared edge comes last.
+              const auto rotated = [&](const unsigned int         h,
+                                       std::vector<unsigned int> &v,
+                                       std::vector<bool>         &arcs) {
+                const auto &edges = grains_[h].edges;
+                const auto  k = std::find(edges.begin(), edges.end(), longest) -
+                               edges.begin();
+                const auto n = edges.size();
+                for (unsigned int i = 1; i <= n; ++i)
+                  {
+                    v.push_back(grains_[h].vertices[(k + i) % n]);
+                    arcs.push_back(arc_after[h][(k + i) % n]);
+                  }
+                // v: from the shared edge's end round to its start.
+              };
+              std::vector<unsigned int> va, vb;
+              std::vector<bool>         aa, ab;
+              rotated(g, va, aa);
+              rotated(other, vb, ab);
+              std::vector<unsigned int> merged(va.begin(), va.end() - 1);
+              std::vector<bool>         merged_arcs(aa.begin(), aa.end() - 1);
+              merged.insert(merged.end(), vb.begin(), vb.end() - 1);
+              merged_arcs.insert(merged_arcs.end(), ab.begin(), ab.end() - 1);
+              grains_[other].vertices = merged;
+              arc_after[other]        = merged_arcs;
+              grains_.erase(grains_.begin() + g);
+              arc_after.erase(arc_after.begin() + g);
+              build_edges();
+              changed = true;
+            }
+        }
     }
 
     double
@@ -1029,6 +1107,21 @@ namespace grainczm
       return result;
     }
 
+    double
+    GrainStructure::minimum_roundness() const
+    {
+      double result = 1.;
+      for (const auto &grain : grains_)
+        {
+          double perimeter = 0;
+          for (const unsigned int e : grain.edges)
+            perimeter += edge_length(e);
+          result =
+            std::min(result, 4 * M_PI * grain.area / (perimeter * perimeter));
+        }
+      return result;
+    }
+
     std::vector<double>
     GrainStructure::area_fractions() const
     {
@@ -1072,7 +1165,8 @@ namespace grainczm
                 "Laguerre" :
                 "Voronoi")
           << ", seed " << parameters_.seed << "), min edge "
-          << minimum_edge_length() / mm << " mm\n";
+          << minimum_edge_length() / mm << " mm, min roundness 4 pi A/P^2 "
+          << minimum_roundness() << "\n";
       out << std::left << std::setw(14) << "mineral" << std::right
           << std::setw(9) << "grains" << std::setw(12) << "target %"
           << std::setw(10) << "model %" << std::setw(14) << "target d[mm]"

@@ -91,6 +91,9 @@ namespace grainczm
       /// Edges shorter than this fraction of the local grain size are
       /// merged away [-].
       double minimum_edge_fraction;
+      /// Grains less round than this (4 pi A / P^2) are slivers and are
+      /// joined to a neighbour [-].
+      double minimum_roundness;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -132,6 +135,11 @@ namespace grainczm
       double
       minimum_edge_length() const;
 
+      /// Smallest isoperimetric ratio 4 pi A / P^2 over the grains (1 for a
+      /// disc, 0.785 for a square, small for a sliver).
+      double
+      minimum_roundness() const;
+
       /// Per mineral: area fraction, number of grains and mean equivalent
       /// diameter sqrt(4 A / pi), beside Table 1 (the analogue of Fig. 2).
       void
@@ -161,6 +169,9 @@ namespace grainczm
       /// it is not, or if a neighbour would degenerate.
       bool
       collapse_tiny_grain(const unsigned int g, const double local_size);
+      /// Joins sliver grains to their neighbour across the longest edge.
+      void
+      absorb_slivers();
       /// Reassigns single grains so that the area fractions match Table 1.
       void
       balance_mineral_areas();
