@@ -1,0 +1,175 @@
+#ifndef grainczm_model_grain_model_h
+#define grainczm_model_grain_model_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/vector.h>
+
+#include <grainczm/cohesive_law/cohesive_law.h>
+#include <grainczm/mesh/grain_mesh_reader.h>
+
+#include <array>
+#include <vector>
+
+namespace grainczm
+{
+  namespace Materials
+  {
+    class MaterialLibrary;
+  }
+
+  /**
+   * The finite-element model: linear elastic grains (plane strain by
+   * default) joined by zero-thickness cohesive interface elements on every
+   * interface pair of the grain mesh, loaded by platens at the top and the
+   * bottom. It assembles the residual and the consistent tangent for a given
+   * displacement; the solvers drive it. Parameter subsection "Model".
+   */
+  namespace Model
+  {
+    struct ModelParameters
+    {
+      bool plane_stress;
+      /// How the platens hold the specimen's ends (see doc/model.md).
+      enum class PlatenCondition
+      {
+        frictionless, ///< u_y prescribed, u_x free (one node fixed)
+        bonded        ///< u_x = 0 and u_y prescribed
+      } platen_condition;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /// One nodal interface point: a spring between two coincident nodes.
+    template <int dim>
+    struct InterfacePoint
+    {
+      std::array<dealii::types::global_dof_index, dim> dofs_a, dofs_b;
+      /// Rows: normal (from grain a to grain b), tangent(s).
+      dealii::Tensor<2, dim>    rotation;
+      double                    weight; ///< tributary length [m]
+      unsigned int              law;    ///< index into laws
+      CohesiveLaw::History<dim> committed, trial;
+      dealii::Tensor<1, dim>    committed_jump, trial_jump;
+      dealii::Tensor<1, dim>    committed_traction, trial_traction;
+    };
+
+    template <int dim>
+    class GrainModel
+    {
+    public:
+      GrainModel(const dealii::Triangulation<dim> &triangulation,
+                 const Mesh::GrainMeshData        &mesh_data,
+                 const Materials::MaterialLibrary &materials,
+                 const ModelParameters            &parameters);
+
+      unsigned int
+      n_dofs() const;
+
+      unsigned int
+      n_interface_points() const;
+
+      /// Dirichlet values for a platen displacement: the top platen moves
+      /// down by @p shortening (negative pulls), the bottom one stays.
+      void
+      set_platen_shortening(const double shortening);
+
+      /// Puts the prescribed platen values into @p u.
+      void
+      apply_boundary_values(dealii::Vector<double> &u) const;
+
+      /**
+       * Assembles, at displacement @p u with the committed histories: the
+       * tangent (if @p with_tangent), the residual on the free DoFs
+       * (returned as the right-hand side -r, zero on constrained DoFs), and
+       * the reactions. Trial histories are stored in the interface points.
+       */
+      void
+      assemble(const dealii::Vector<double> &u, const bool with_tangent);
+
+      const dealii::SparseMatrix<double> &
+      tangent() const;
+      const dealii::Vector<double> &
+      right_hand_side() const;
+
+      /// Distributes the homogeneous constraints into a Newton correction.
+      void
+      distribute_correction(dealii::Vector<double> &du) const;
+
+      /// Accepts the step: trial histories become committed, energies add up.
+      void
+      commit();
+
+      /// Force the specimen exerts on the top / bottom platen (y component,
+      /// per unit thickness, compression positive) [N/m].
+      double
+      top_reaction() const;
+      double
+      bottom_reaction() const;
+
+      /// Norm of the reactions on the constrained DoFs (floored), the scale
+      /// against which a residual is small [N/m].
+      double
+      force_scale() const;
+
+      double
+      width() const;
+      double
+      height() const;
+
+      /// Mean lateral strain: (mean u_x on the right - on the left) / width.
+      double
+      lateral_strain(const dealii::Vector<double> &u) const;
+
+      /// Elastic energy in the grains, 1/2 u.K_grains.u [J/m].
+      double
+      grain_energy(const dealii::Vector<double> &u) const;
+
+      /// Work done on the interfaces so far (committed) [J/m].
+      double
+      interface_work() const;
+
+      /// Number of interface points in each CohesiveLaw::CrackState.
+      std::array<unsigned int, CohesiveLaw::n_crack_states>
+      crack_state_counts() const;
+
+    private:
+      void
+      setup_dofs();
+      void
+      setup_interface_points();
+      void
+      assemble_grain_stiffness();
+
+      const dealii::Triangulation<dim> &triangulation;
+      const Mesh::GrainMeshData        &mesh_data;
+      const Materials::MaterialLibrary &materials;
+      ModelParameters                   parameters;
+
+      dealii::FESystem<dim>              fe;
+      dealii::DoFHandler<dim>            dof_handler;
+      dealii::AffineConstraints<double>  boundary_values, homogeneous;
+      dealii::SparsityPattern            sparsity;
+      dealii::SparseMatrix<double>       grain_stiffness, system_matrix;
+      dealii::Vector<double>             rhs, internal_force;
+      std::vector<CohesiveLaw::Law<dim>> laws;
+      std::vector<InterfacePoint<dim>>   points;
+      std::vector<dealii::types::global_dof_index> top_y_dofs, bottom_y_dofs,
+        left_x_dofs, right_x_dofs;
+      double specimen_width, specimen_height, bottom_y, top_y, left_x, right_x;
+      double committed_interface_work;
+      double current_shortening;
+    };
+  } // namespace Model
+} // namespace grainczm
+
+#endif

@@ -1,0 +1,303 @@
+// The finite-element model against closed forms: patch tests of the
+// effective modulus, Newton's quadratic convergence, and the work to pull two
+// blocks apart across one cohesive interface.
+#include <deal.II/grid/tria.h>
+
+#include <grainczm/base/exceptions.h>
+#include <grainczm/base/parameter_file.h>
+#include <grainczm/cohesive_law/softening_function.h>
+#include <grainczm/geometry/grain_structure.h>
+#include <grainczm/materials/material_library.h>
+#include <grainczm/mesh/grain_mesh_reader.h>
+#include <grainczm/model/grain_model.h>
+#include <grainczm/solvers/newton.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+using namespace grainczm;
+
+namespace
+{
+  // One mineral "Rock" and one interface type, in the file format.
+  Materials::MaterialLibrary
+  rock(const double normal_stiffness_GPa_per_m,
+       const double tensile_strength_MPa = 1000,
+       const double maximum_closure_um   = 5)
+  {
+    const std::string path = ::testing::TempDir() + "rock_" +
+                             std::to_string(normal_stiffness_GPa_per_m) + "_" +
+                             std::to_string(tensile_strength_MPa) + "_" +
+                             std::to_string(maximum_closure_um) + ".prm";
+    std::ofstream(path) << "subsection Materials\n"
+                           "  set Minerals = Rock\n"
+                           "  set Number of interface types = 1\n"
+                           "  subsection Mineral Rock\n"
+                           "    set Abundance (%) = 100\n"
+                           "    set Grain size (mm) = 1\n"
+                           "    set Density (kg/m^3) = 2600\n"
+                           "    set Young's modulus (GPa) = 60\n"
+                           "    set Poisson's ratio = 0.25\n"
+                           "    set Mode I fracture toughness (MPa m^1/2) = 1\n"
+                           "  end\n"
+                           "  subsection Interface type 1\n"
+                           "    set Minerals = Rock, Rock\n"
+                           "    set Tensile strength (MPa) = "
+                        << tensile_strength_MPa
+                        << "\n"
+                           "    set Residual tensile strength (MPa) = 0\n"
+                           "    set Cohesion (MPa) = "
+                        << 4 * tensile_strength_MPa
+                        << "\n"
+                           "    set Residual cohesion (MPa) = 0\n"
+                           "    set Friction angle (degrees) = 50\n"
+                           "    set Residual friction angle (degrees) = 5\n"
+                           "    set Normal stiffness (GPa/m) = "
+                        << normal_stiffness_GPa_per_m
+                        << "\n"
+                           "    set Shear to normal stiffness ratio = 0.65\n"
+                           "  end\n"
+                           "end\n"
+                           "subsection Interface law\n"
+                           "  set Maximum closure (um) = "
+                        << maximum_closure_um << "\nend\n";
+    const ParameterFile      file(path);
+    dealii::ParameterHandler prm;
+    Materials::MaterialLibrary::declare_parameters(prm, file);
+    file.parse(prm);
+    Materials::MaterialLibrary materials;
+    materials.parse_parameters(prm);
+    return materials;
+  }
+
+  // nx x ny square grains of size a, each meshed with m x m cells and with
+  // its own nodes; boundary ids as written by grainczm mesh.
+  void
+  square_grains(const unsigned int        nx,
+                const unsigned int        ny,
+                const double              a,
+                const unsigned int        m,
+                dealii::Triangulation<2> &triangulation)
+  {
+    std::vector<dealii::Point<2>>    vertices;
+    std::vector<dealii::CellData<2>> cells;
+    for (unsigned int gy = 0; gy < ny; ++gy)
+      for (unsigned int gx = 0; gx < nx; ++gx)
+        {
+          const unsigned int first = vertices.size();
+          for (unsigned int j = 0; j <= m; ++j)
+            for (unsigned int i = 0; i <= m; ++i)
+              vertices.emplace_back(a * (gx + static_cast<double>(i) / m),
+                                    a * (gy + static_cast<double>(j) / m));
+          for (unsigned int j = 0; j < m; ++j)
+            for (unsigned int i = 0; i < m; ++i)
+              {
+                dealii::CellData<2> cell;
+                cell.vertices    = {first + j * (m + 1) + i,
+                                    first + j * (m + 1) + i + 1,
+                                    first + (j + 1) * (m + 1) + i,
+                                    first + (j + 1) * (m + 1) + i + 1};
+                cell.material_id = 0;
+                cells.push_back(cell);
+              }
+        }
+    triangulation.create_triangulation(vertices, cells, dealii::SubCellData());
+    const double tolerance = 1e-9 * a;
+    for (const auto &cell : triangulation.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary())
+          {
+            const auto c = cell->face(f)->center();
+            using Geometry::BoundaryPart;
+            BoundaryPart part = BoundaryPart::none;
+            if (std::abs(c[1]) < tolerance)
+              part = BoundaryPart::bottom;
+            else if (std::abs(c[1] - ny * a) < tolerance)
+              part = BoundaryPart::top;
+            else if (std::abs(c[0]) < tolerance)
+              part = BoundaryPart::left;
+            else if (std::abs(c[0] - nx * a) < tolerance)
+              part = BoundaryPart::right;
+            cell->face(f)->set_boundary_id(static_cast<int>(part));
+          }
+  }
+
+  struct Specimen
+  {
+    dealii::Triangulation<2>              triangulation;
+    Materials::MaterialLibrary            materials;
+    Mesh::GrainMeshData                   data;
+    std::unique_ptr<Model::GrainModel<2>> model;
+    dealii::Vector<double>                u;
+
+    Specimen(const unsigned int                            nx,
+             const unsigned int                            ny,
+             const double                                  a,
+             const Materials::MaterialLibrary             &library,
+             const Model::ModelParameters::PlatenCondition platens =
+               Model::ModelParameters::PlatenCondition::frictionless)
+        : materials(library)
+    {
+      square_grains(nx, ny, a, 2, triangulation);
+      data = Mesh::analyse_grain_mesh(triangulation, materials, "test mesh");
+      Model::ModelParameters parameters;
+      parameters.plane_stress     = false;
+      parameters.platen_condition = platens;
+      model = std::make_unique<Model::GrainModel<2>>(triangulation,
+                                                     data,
+                                                     materials,
+                                                     parameters);
+      u.reinit(model->n_dofs());
+    }
+
+    Solvers::NewtonResult
+    step_to(const double shortening)
+    {
+      model->set_platen_shortening(shortening);
+      const auto result = Solvers::newton_step(*model, u, {1e-10, 30});
+      EXPECT_TRUE(result.converged) << "at shortening " << shortening;
+      model->commit();
+      return result;
+    }
+  };
+
+  const double E       = 60e9;
+  const double nu      = 0.25;
+  const double E_plane = E / (1 - nu * nu);
+} // namespace
+
+TEST(Model, OneMineralWithStiffInterfacesGivesPlaneStrainModulus)
+{
+  // k_n a / E = 4e4: the interfaces add 2.5e-5 of the compliance.
+  Specimen     specimen(3, 4, 1e-3, rock(2.3e5 * 1e4));
+  const double strain = 1e-5;
+  specimen.step_to(strain * specimen.model->height());
+  const double stress =
+    specimen.model->top_reaction() / specimen.model->width();
+  std::cout << "E_eff / E' - 1 = " << stress / strain / E_plane - 1
+            << std::endl;
+  EXPECT_NEAR(stress / strain, E_plane, 0.005 * E_plane);
+  // Top and bottom platens carry the same force.
+  EXPECT_NEAR(specimen.model->bottom_reaction(),
+              specimen.model->top_reaction(),
+              1e-8 * std::abs(specimen.model->top_reaction()));
+  // Plane-strain Poisson ratio nu' = nu / (1 - nu) from the lateral strain.
+  EXPECT_NEAR(specimen.model->lateral_strain(specimen.u) / strain,
+              nu / (1 - nu),
+              0.005 * nu / (1 - nu));
+}
+
+TEST(Model, SquareGrainsAddInterfaceComplianceInSeries)
+{
+  const double k_n = 2.3e14, a = 1e-3; // Table 3's stiffness, 1 mm grains
+  Specimen     specimen(3, 5, a, rock(k_n * 1e-9));
+  const double strain = 1e-5;
+  specimen.step_to(strain * specimen.model->height());
+  const double stress =
+    specimen.model->top_reaction() / specimen.model->width();
+  // Five grains in series, four interfaces between them: 1/E' + 1/(k_n a)
+  // per grain, less the fifth interface that the platen replaces.
+  const double ny       = 5;
+  const double expected = 1. / (1. / E_plane + (ny - 1) / ny / (k_n * a));
+  std::cout << "E_eff = " << stress / strain << ", series formula " << expected
+            << std::endl;
+  EXPECT_NEAR(stress / strain, expected, 0.005 * expected);
+  // ... and this is a real part of the compliance (numerics notes section 2).
+  EXPECT_LT(expected, 0.85 * E_plane);
+}
+
+TEST(Model, NewtonConvergesQuadratically)
+{
+  // A small u_max makes the Bandis closure strongly non-linear.
+  Specimen     specimen(2, 3, 1e-3, rock(2.3e5, 1000, 0.01));
+  const double strain = 3e-5;
+  const auto   result = specimen.step_to(strain * specimen.model->height());
+  const auto  &r      = result.residuals;
+  ASSERT_GE(r.size(), 4u) << "too few iterations to measure a rate";
+  // Order of convergence from the last three residuals above round-off.
+  unsigned int last = r.size() - 1;
+  while (last > 2 && r[last] < 1e-13)
+    --last;
+  const double order =
+    std::log(r[last] / r[last - 1]) / std::log(r[last - 1] / r[last - 2]);
+  std::cout << "Newton residuals:";
+  for (const double x : r)
+    std::cout << ' ' << x;
+  std::cout << "; order " << order << std::endl;
+  EXPECT_GT(order, 1.8) << "residuals " << r[last - 2] << ", " << r[last - 1]
+                        << ", " << r[last];
+}
+
+TEST(Model, PullingTwoBlocksApartCostsTheLawsWork)
+{
+  // Two 1 mm blocks, one interface, f_t = 10 MPa; far from snap-back
+  // (characteristic length E G / f_t^2 = 10 mm > 2 mm).
+  const double f_t = 10e6, k_n = 2.3e14;
+  Specimen     specimen(1,
+                    2,
+                    1e-3,
+                    rock(k_n * 1e-9, f_t * 1e-6),
+                    Model::ModelParameters::PlatenCondition::bonded);
+  const auto   properties = specimen.materials.interface_properties(1);
+  const double u_res =
+    properties.peak_opening() + properties.mode_I_softening_length();
+  // Opening plus the blocks' own stretch at the peak.
+  const double       end = 1.2 * u_res + 2 * f_t / E * specimen.model->height();
+  const unsigned int n   = 400;
+  double             work = 0, previous_force = 0, previous = 0;
+  for (unsigned int step = 1; step <= n; ++step)
+    {
+      const double pull = end * step / n;
+      specimen.step_to(-pull);
+      const double force = -specimen.model->top_reaction(); // tension
+      work += 0.5 * (force + previous_force) * (pull - previous);
+      previous_force = force;
+      previous       = pull;
+    }
+  const double law_work = (std::exp(2.) - 2 * std::exp(1.)) * f_t * f_t / k_n +
+                          CohesiveLaw::SofteningFunction::integral * f_t *
+                            properties.mode_I_softening_length();
+  const double expected = law_work * specimen.model->width();
+  std::cout << "platen work " << work << " J/m, interface work "
+            << specimen.model->interface_work() << " J/m, law's work x length "
+            << expected << " J/m" << std::endl;
+  EXPECT_NEAR(work, expected, 0.01 * expected);
+  // The same energy went into the interfaces; nothing is left in the blocks.
+  EXPECT_NEAR(specimen.model->interface_work(), expected, 0.01 * expected);
+  EXPECT_LT(specimen.model->grain_energy(specimen.u), 1e-6 * expected);
+  const auto counts = specimen.model->crack_state_counts();
+  EXPECT_EQ(
+    counts[static_cast<unsigned int>(CohesiveLaw::CrackState::broken_tensile)],
+    specimen.model->n_interface_points());
+}
+
+TEST(Model, PlatensMustTouchTheSpecimen)
+{
+  dealii::Triangulation<2> triangulation;
+  square_grains(2, 2, 1e-3, 1, triangulation);
+  for (const auto &cell : triangulation.active_cell_iterators())
+    for (const unsigned int f : cell->face_indices())
+      if (cell->face(f)->at_boundary() &&
+          cell->face(f)->boundary_id() ==
+            static_cast<int>(Geometry::BoundaryPart::top))
+        cell->face(f)->set_boundary_id(
+          static_cast<int>(Geometry::BoundaryPart::right));
+  const auto materials = rock(2.3e5);
+  const auto data = Mesh::analyse_grain_mesh(triangulation, materials, "test");
+  Model::ModelParameters parameters{
+    false, Model::ModelParameters::PlatenCondition::frictionless};
+  try
+    {
+      Model::GrainModel<2> model(triangulation, data, materials, parameters);
+      FAIL() << "no error for a specimen without a top boundary";
+    }
+  catch (const InputError &error)
+    {
+      EXPECT_NE(std::string(error.what()).find("platens do not touch"),
+                std::string::npos);
+    }
+}
