@@ -27,6 +27,12 @@ add_test(NAME cli.mesh_small
 set_tests_properties(cli.mesh_small PROPERTIES
   PASS_REGULAR_EXPRESSION "Mesh: [0-9]+ cells, [0-9]+ nodes .*interface segments over")
 
+add_test(NAME cli.run_small
+  COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_small.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.run_small PROPERTIES
+  PASS_REGULAR_EXPRESSION "Done: 3 steps")
+
 add_test(NAME cli.help COMMAND grainczm --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "law +drive")
 
@@ -54,5 +60,8 @@ grainczm_expect_error(bad_rule "Softening length rule"
 
 grainczm_expect_error(mesh_grain_too_large "larger than half the specimen"
   mesh ${CMAKE_SOURCE_DIR}/tests/cli/mesh_grain_too_large.prm)
+
+grainczm_expect_error(run_zero_displacement "must not be 0"
+  run ${CMAKE_SOURCE_DIR}/tests/cli/run_zero_displacement.prm)
 
 add_test(NAME format COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_format.sh)

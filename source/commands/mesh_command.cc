@@ -124,6 +124,12 @@ namespace grainczm
     } // namespace
 
     void
+    declare_mesh_output_parameters(ParameterHandler &prm)
+    {
+      MeshOutput::declare_parameters(prm);
+    }
+
+    void
     declare_mesh_defaults(ParameterHandler &prm)
     {
       Materials::MaterialLibrary::declare_parameters(prm);

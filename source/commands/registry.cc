@@ -24,7 +24,12 @@ namespace grainczm
          "it with gmsh, duplicate the grain-boundary nodes, write .msh, VTU "
          "and pictures",
          &declare_mesh_defaults,
-         &run_mesh}};
+         &run_mesh},
+        {"run",
+         "load a grain specimen between the platens and solve it step by "
+         "step (Newton, displacement control); statistics.csv, log.txt, VTU",
+         &declare_run_defaults,
+         &run_run}};
       return commands;
     }
 

@@ -265,6 +265,13 @@ namespace grainczm
     }
 
     template <int dim>
+    const DoFHandler<dim> &
+    GrainModel<dim>::get_dof_handler() const
+    {
+      return dof_handler;
+    }
+
+    template <int dim>
     unsigned int
     GrainModel<dim>::n_interface_points() const
     {

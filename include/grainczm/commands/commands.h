@@ -39,10 +39,19 @@ namespace grainczm
     void
     run_materials(const ParameterFile &file);
 
+    /// Subsection "Mesh output" (read by `mesh`; declared by `run` too so
+    /// that one lab-test file serves both).
+    void
+    declare_mesh_output_parameters(dealii::ParameterHandler &prm);
     void
     declare_mesh_defaults(dealii::ParameterHandler &prm);
     void
     run_mesh(const ParameterFile &file);
+
+    void
+    declare_run_defaults(dealii::ParameterHandler &prm);
+    void
+    run_run(const ParameterFile &file);
 
     void
     declare_law_defaults(dealii::ParameterHandler &prm);

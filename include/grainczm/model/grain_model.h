@@ -75,6 +75,9 @@ namespace grainczm
       unsigned int
       n_dofs() const;
 
+      const dealii::DoFHandler<dim> &
+      get_dof_handler() const;
+
       unsigned int
       n_interface_points() const;
 

@@ -1,0 +1,294 @@
+#include <deal.II/base/timer.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <grainczm/base/exceptions.h>
+#include <grainczm/base/parameter_file.h>
+#include <grainczm/commands/commands.h>
+#include <grainczm/geometry/grain_structure.h>
+#include <grainczm/materials/material_library.h>
+#include <grainczm/mesh/grain_mesh.h>
+#include <grainczm/mesh/grain_mesh_reader.h>
+#include <grainczm/model/grain_model.h>
+#include <grainczm/solvers/newton.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+namespace grainczm
+{
+  namespace Commands
+  {
+    namespace
+    {
+      using dealii::ParameterHandler;
+
+      /// Subsection "Run": the mesh, the loading and the output of a run.
+      struct RunParameters
+      {
+        std::string  mesh_file; ///< empty: generate from the grain sections
+        double       final_shortening; ///< [m], negative pulls
+        unsigned int n_steps;
+        unsigned int max_cut_backs;
+        std::string  output_directory;
+
+        static void
+        declare_parameters(ParameterHandler &prm)
+        {
+          namespace Patterns = dealii::Patterns;
+          prm.enter_subsection("Run");
+          prm.declare_entry("Mesh file",
+                            "",
+                            Patterns::Anything(),
+                            "A grain mesh (.msh, meshes/README.md) to run on; "
+                            "empty: generate one from the Specimen, Grain "
+                            "structure and Mesh sections.");
+          prm.declare_entry("Final platen displacement (mm)",
+                            "0.1",
+                            Patterns::Double(),
+                            "Total approach of the platens, in mm (negative "
+                            "pulls the specimen apart).");
+          prm.declare_entry("Number of steps",
+                            "10",
+                            Patterns::Integer(1),
+                            "Equal platen displacement steps [-].");
+          prm.declare_entry("Maximum step cut-backs",
+                            "4",
+                            Patterns::Integer(0),
+                            "Times a step whose Newton iteration fails is "
+                            "halved before the run stops [-].");
+          prm.declare_entry("Output directory",
+                            "output/run",
+                            Patterns::DirectoryName(),
+                            "Where parameters.prm, log.txt, statistics.csv "
+                            "and solution.vtu are written.");
+          prm.leave_subsection();
+        }
+
+        void
+        parse_parameters(ParameterHandler &prm)
+        {
+          prm.enter_subsection("Run");
+          mesh_file = prm.get("Mesh file");
+          final_shortening =
+            prm.get_double("Final platen displacement (mm)") * 1e-3;
+          n_steps          = prm.get_integer("Number of steps");
+          max_cut_backs    = prm.get_integer("Maximum step cut-backs");
+          output_directory = prm.get("Output directory");
+          prm.leave_subsection();
+          if (final_shortening == 0.)
+            throw InputError(
+              "Run/Final platen displacement (mm) must not be 0: "
+              "the increment per step would be zero.");
+        }
+      };
+
+      void
+      declare_all(ParameterHandler &prm)
+      {
+        Geometry::Specimen::declare_parameters(prm);
+        Geometry::TessellationParameters::declare_parameters(prm);
+        Mesh::MeshParameters::declare_parameters(prm);
+        declare_mesh_output_parameters(prm);
+        Model::ModelParameters::declare_parameters(prm);
+        Solvers::NewtonParameters::declare_parameters(prm);
+        RunParameters::declare_parameters(prm);
+      }
+
+      /// Writes to the console and to log.txt.
+      class Log
+      {
+      public:
+        explicit Log(const std::filesystem::path &file)
+            : file(file)
+        {}
+        template <typename T>
+        Log &
+        operator<<(const T &value)
+        {
+          std::cout << value;
+          file << value;
+          return *this;
+        }
+        void
+        flush()
+        {
+          std::cout.flush();
+          file.flush();
+        }
+
+      private:
+        std::ofstream file;
+      };
+    } // namespace
+
+    void
+    declare_run_defaults(ParameterHandler &prm)
+    {
+      Materials::MaterialLibrary::declare_parameters(prm);
+      declare_all(prm);
+    }
+
+    void
+    run_run(const ParameterFile &file)
+    {
+      ParameterHandler prm;
+      Materials::MaterialLibrary::declare_parameters(prm, file);
+      declare_all(prm);
+      file.parse(prm);
+
+      Materials::MaterialLibrary materials;
+      materials.parse_parameters(prm);
+      Model::ModelParameters model_parameters;
+      model_parameters.parse_parameters(prm);
+      Solvers::NewtonParameters newton;
+      newton.parse_parameters(prm);
+      RunParameters run;
+      run.parse_parameters(prm);
+
+      const std::filesystem::path out(run.output_directory);
+      std::error_code             error;
+      std::filesystem::create_directories(out, error);
+      if (error)
+        throw InputError("Run/Output directory: cannot create '" +
+                         run.output_directory + "': " + error.message());
+      {
+        std::ofstream resolved(out / "parameters.prm");
+        prm.print_parameters(resolved, ParameterHandler::PRM);
+      }
+      Log log(out / "log.txt");
+
+      // The grain mesh: read, or generated and written beside the results.
+      std::string mesh_file = run.mesh_file;
+      if (mesh_file.empty())
+        {
+          Geometry::Specimen specimen;
+          specimen.parse_parameters(prm);
+          Geometry::TessellationParameters tessellation;
+          tessellation.parse_parameters(prm);
+          Mesh::MeshParameters mesh_parameters;
+          mesh_parameters.parse_parameters(prm);
+          if (specimen.shape != Geometry::Specimen::Shape::rectangle)
+            throw InputError("Specimen/Shape = disc: the flat platens of the "
+                             "Brazilian test need the contact model, which is "
+                             "not implemented yet (issue 4); run a rectangle.");
+          const Geometry::GrainStructure structure(specimen,
+                                                   tessellation,
+                                                   materials);
+          const Mesh::GrainMesh          mesh =
+            Mesh::mesh_grain_structure(structure, mesh_parameters);
+          mesh_file = (out / "specimen.msh").string();
+          std::ofstream msh(mesh_file);
+          mesh.write_msh(msh, materials);
+          log << "Generated " << structure.grains().size() << " grains -> "
+              << mesh_file << "\n";
+        }
+      dealii::Triangulation<2>  triangulation;
+      const Mesh::GrainMeshData data =
+        Mesh::read_grain_mesh(mesh_file, materials, triangulation);
+      Model::GrainModel<2> model(triangulation,
+                                 data,
+                                 materials,
+                                 model_parameters);
+      log << "Model: " << triangulation.n_active_cells() << " cells, "
+          << model.n_dofs() << " DoFs, " << data.interfaces.size()
+          << " interface segments, " << model.n_interface_points()
+          << " interface points\n";
+
+      std::ofstream statistics(out / "statistics.csv");
+      statistics << "step,platen_displacement_m,axial_stress_Pa,axial_strain,"
+                    "lateral_strain,volumetric_strain,top_reaction_N_per_m,"
+                    "bottom_reaction_N_per_m,external_work_J_per_m,"
+                    "grain_energy_J_per_m,interface_work_J_per_m";
+      for (unsigned int s = 0; s < CohesiveLaw::n_crack_states; ++s)
+        {
+          std::string name =
+            CohesiveLaw::to_string(static_cast<CohesiveLaw::CrackState>(s));
+          std::replace(name.begin(), name.end(), ' ', '_');
+          statistics << ",points_" << name;
+        }
+      statistics << ",newton_iterations\n" << std::setprecision(10);
+
+      dealii::Vector<double> u(model.n_dofs()), trial(model.n_dofs());
+      double        displacement = 0, external_work = 0, previous_force = 0;
+      const double  increment = run.final_shortening / run.n_steps;
+      unsigned int  step      = 0;
+      dealii::Timer timer;
+      while (std::abs(displacement) <
+             std::abs(run.final_shortening) * (1 - 1e-12))
+        {
+          double                step_size = increment;
+          Solvers::NewtonResult result{false, 0, {}};
+          for (unsigned int cut = 0; cut <= run.max_cut_backs; ++cut)
+            {
+              if (std::abs(displacement + step_size) >
+                  std::abs(run.final_shortening))
+                step_size = run.final_shortening - displacement;
+              trial = u;
+              model.set_platen_shortening(displacement + step_size);
+              result = Solvers::newton_step(model, trial, newton);
+              if (result.converged)
+                break;
+              log << "step " << step + 1 << ": Newton did not converge in "
+                  << result.iterations << " iterations (residual "
+                  << result.residuals.back() << "); halving the step\n";
+              step_size /= 2;
+            }
+          if (!result.converged)
+            {
+              log << "Stopped at platen displacement " << displacement
+                  << " m: Newton fails even after " << run.max_cut_backs
+                  << " cut-backs (a snap-back needs the arc-length solver of "
+                     "issue 6). Every accepted step is in statistics.csv.\n";
+              break;
+            }
+          u = trial;
+          model.commit();
+          ++step;
+          const double force = model.top_reaction();
+          external_work += 0.5 * (force + previous_force) * step_size;
+          previous_force = force;
+          displacement += step_size;
+
+          const double axial   = displacement / model.height();
+          const double lateral = model.lateral_strain(u);
+          statistics << step << ',' << displacement << ','
+                     << force / model.width() << ',' << axial << ',' << lateral
+                     << ',' << axial - lateral << ',' << force << ','
+                     << model.bottom_reaction() << ',' << external_work << ','
+                     << model.grain_energy(u) << ',' << model.interface_work();
+          for (const unsigned int count : model.crack_state_counts())
+            statistics << ',' << count;
+          statistics << ',' << result.iterations << '\n';
+          statistics.flush(); // a long run never loses what it computed
+          log << "step " << std::setw(4) << step << "  displacement "
+              << std::setw(12) << displacement << " m  axial stress "
+              << std::setw(12) << force / model.width() * 1e-6
+              << " MPa  Newton " << result.iterations << "\n";
+          log.flush();
+        }
+      log << "Done: " << step << " steps in " << timer.wall_time()
+          << " s; results in " << out.string() << "\n";
+
+      dealii::DataOut<2>     data_out;
+      dealii::Vector<double> mineral(triangulation.n_active_cells());
+      for (const auto &cell : triangulation.active_cell_iterators())
+        mineral[cell->active_cell_index()] = cell->material_id();
+      data_out.attach_dof_handler(model.get_dof_handler());
+      data_out.add_data_vector(
+        u,
+        std::vector<std::string>(2, "displacement"),
+        dealii::DataOut<2>::type_dof_data,
+        std::vector<
+          dealii::DataComponentInterpretation::DataComponentInterpretation>(
+          2, dealii::DataComponentInterpretation::component_is_part_of_vector));
+      data_out.add_data_vector(mineral, "mineral");
+      data_out.build_patches();
+      std::ofstream vtu(out / "solution.vtu");
+      data_out.write_vtu(vtu);
+    }
+  } // namespace Commands
+} // namespace grainczm
