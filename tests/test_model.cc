@@ -275,6 +275,33 @@ TEST(Model, PullingTwoBlocksApartCostsTheLawsWork)
     specimen.model->n_interface_points());
 }
 
+TEST(Model, ConfinementGivesTheBiaxialStressState)
+{
+  // Stiff interfaces, frictionless platens held still, sigma_3 on the sides.
+  // Plane strain with eps_yy = 0: eps_xx = -sigma_3 / (lambda + 2 mu) and the
+  // platens carry sigma_yy = nu / (1 - nu) sigma_3.
+  dealii::Triangulation<2> triangulation;
+  square_grains(3, 4, 1e-3, 2, triangulation);
+  const auto materials = rock(2.3e5 * 1e4);
+  const auto data = Mesh::analyse_grain_mesh(triangulation, materials, "test");
+  Model::ModelParameters parameters{
+    false, Model::ModelParameters::PlatenCondition::frictionless};
+  parameters.confining_stress = 10e6;
+  Model::GrainModel<2>   model(triangulation, data, materials, parameters);
+  dealii::Vector<double> u(model.n_dofs());
+  model.set_platen_shortening(0.);
+  ASSERT_TRUE(Solvers::newton_step(model, u, {1e-10, 30}).converged);
+  const double sigma_3 = 10e6;
+  const double p_modulus =
+    E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)); // lambda + 2 mu
+  EXPECT_NEAR(model.lateral_strain(u),
+              -sigma_3 / p_modulus,
+              1e-3 * sigma_3 / p_modulus);
+  EXPECT_NEAR(model.top_reaction() / model.width(),
+              nu / (1 - nu) * sigma_3,
+              1e-3 * sigma_3);
+}
+
 TEST(Model, PlatensMustTouchTheSpecimen)
 {
   dealii::Triangulation<2> triangulation;

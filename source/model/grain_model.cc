@@ -36,6 +36,12 @@ namespace grainczm
                         "How the platens hold the specimen's ends: "
                         "frictionless (u_y prescribed, the ends free to "
                         "expand) or bonded (u_x = 0 as well).");
+      prm.declare_entry("Confining stress (MPa)",
+                        "0",
+                        Patterns::Double(0),
+                        "sigma_3 of the biaxial test, in MPa: a pressure on "
+                        "the left and right sides, applied from the first "
+                        "step on.");
       prm.leave_subsection();
     }
 
@@ -47,6 +53,7 @@ namespace grainczm
       platen_condition = prm.get("Platen condition") == "bonded" ?
                            PlatenCondition::bonded :
                            PlatenCondition::frictionless;
+      confining_stress = prm.get_double("Confining stress (MPa)") * 1e6;
       prm.leave_subsection();
     }
 
@@ -169,6 +176,35 @@ namespace grainczm
       system_matrix.reinit(sparsity);
       rhs.reinit(dof_handler.n_dofs());
       internal_force.reinit(dof_handler.n_dofs());
+
+      // Confinement: sigma_3 on the left and right sides, lumped to the
+      // nodes of each face (half its length each), against the outer normal.
+      external_force.reinit(dof_handler.n_dofs());
+      if (parameters.confining_stress > 0)
+        {
+          unsigned int n_sides = 0;
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary())
+                {
+                  const auto id = static_cast<Geometry::BoundaryPart>(
+                    cell->face(f)->boundary_id());
+                  if (id != Geometry::BoundaryPart::left &&
+                      id != Geometry::BoundaryPart::right)
+                    continue;
+                  ++n_sides;
+                  const double sign =
+                    id == Geometry::BoundaryPart::left ? 1. : -1.;
+                  for (const unsigned int v : cell->face(f)->vertex_indices())
+                    external_force[cell->face(f)->vertex_dof_index(v, 0)] +=
+                      sign * parameters.confining_stress * 0.5 *
+                      cell->face(f)->measure();
+                }
+          if (n_sides == 0)
+            throw InputError(
+              "Model/Confining stress (MPa) > 0, but the mesh has no "
+              "'left' or 'right' boundary curve to apply it to.");
+        }
     }
 
     template <int dim>
@@ -386,7 +422,9 @@ namespace grainczm
 
       // Residual on the free DoFs; constrained rows become identities.
       for (unsigned int i = 0; i < rhs.size(); ++i)
-        rhs[i] = homogeneous.is_constrained(i) ? 0. : -internal_force[i];
+        rhs[i] = homogeneous.is_constrained(i) ?
+                   0. :
+                   external_force[i] - internal_force[i];
       if (with_tangent)
         for (const auto &line : homogeneous.get_lines())
           {

@@ -42,6 +42,8 @@ namespace grainczm
         frictionless, ///< u_y prescribed, u_x free (one node fixed)
         bonded        ///< u_x = 0 and u_y prescribed
       } platen_condition;
+      /// sigma_3 on the lateral sides [Pa] (biaxial test).
+      double confining_stress = 0.;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -163,7 +165,7 @@ namespace grainczm
       dealii::AffineConstraints<double>  boundary_values, homogeneous;
       dealii::SparsityPattern            sparsity;
       dealii::SparseMatrix<double>       grain_stiffness, system_matrix;
-      dealii::Vector<double>             rhs, internal_force;
+      dealii::Vector<double>             rhs, internal_force, external_force;
       std::vector<CohesiveLaw::Law<dim>> laws;
       std::vector<InterfacePoint<dim>>   points;
       std::vector<dealii::types::global_dof_index> top_y_dofs, bottom_y_dofs,
