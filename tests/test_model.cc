@@ -139,7 +139,8 @@ namespace
              const double                                  a,
              const Materials::MaterialLibrary             &library,
              const Model::ModelParameters::PlatenCondition platens =
-               Model::ModelParameters::PlatenCondition::frictionless)
+               Model::ModelParameters::PlatenCondition::frictionless,
+             const double friction = 0.1)
         : materials(library)
     {
       square_grains(nx, ny, a, 2, triangulation);
@@ -147,6 +148,7 @@ namespace
       Model::ModelParameters parameters;
       parameters.plane_stress     = false;
       parameters.platen_condition = platens;
+      parameters.platen_friction  = friction;
       model = std::make_unique<Model::GrainModel<2>>(triangulation,
                                                      data,
                                                      materials,
@@ -159,7 +161,9 @@ namespace
     {
       model->set_platen_shortening(shortening);
       const auto result = Solvers::newton_step(*model, u, {1e-10, 30});
-      EXPECT_TRUE(result.converged) << "at shortening " << shortening;
+      EXPECT_TRUE(result.converged)
+        << "at shortening " << shortening << ", residuals "
+        << ::testing::PrintToString(result.residuals);
       model->commit();
       return result;
     }
@@ -300,6 +304,51 @@ TEST(Model, ConfinementGivesTheBiaxialStressState)
   EXPECT_NEAR(model.top_reaction() / model.width(),
               nu / (1 - nu) * sigma_3,
               1e-3 * sigma_3);
+}
+
+TEST(Model, ContactPlatensCarryTheLoadAndFrictionRestrainsTheEnds)
+{
+  Specimen     specimen(3,
+                    4,
+                    1e-3,
+                    rock(2.3e5 * 1e4),
+                    Model::ModelParameters::PlatenCondition::contact);
+  const double strain = 1e-5;
+  // The specimen carries the load through contact; mu = 0 set below.
+  specimen.step_to(strain * specimen.model->height());
+  const double stress =
+    specimen.model->top_reaction() / specimen.model->width();
+  // Friction (default mu = 0.1) never engages in a homogeneous uniaxial
+  // state only if the ends expand freely: compare with the frictionless run.
+  Specimen reference(3, 4, 1e-3, rock(2.3e5 * 1e4));
+  reference.step_to(strain * reference.model->height());
+  const double free_stress =
+    reference.model->top_reaction() / reference.model->width();
+  std::cout << "contact (mu = 0.1): " << stress / strain
+            << " Pa, frictionless ends: " << free_stress / strain << " Pa"
+            << std::endl;
+  // Friction restrains the ends: stiffer, but by a few per cent at most here.
+  EXPECT_GE(stress, free_stress * (1 - 1e-4));
+  EXPECT_LT(stress, free_stress * 1.05);
+  EXPECT_NEAR(specimen.model->bottom_reaction(),
+              specimen.model->top_reaction(),
+              1e-8 * specimen.model->top_reaction());
+}
+
+TEST(Model, FrictionlessContactPlatensGivePlaneStrainModulus)
+{
+  Specimen     specimen(3,
+                    4,
+                    1e-3,
+                    rock(2.3e5 * 1e4),
+                    Model::ModelParameters::PlatenCondition::contact,
+                    0.);
+  const double strain = 1e-5;
+  specimen.step_to(strain * specimen.model->height());
+  const double stress =
+    specimen.model->top_reaction() / specimen.model->width();
+  // The penalty (10 x k_n) adds a compliance of 2 / (10 k_n H): negligible.
+  EXPECT_NEAR(stress / strain, E_plane, 0.005 * E_plane);
 }
 
 TEST(Model, PlatensMustTouchTheSpecimen)

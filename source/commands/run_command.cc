@@ -171,10 +171,12 @@ namespace grainczm
           tessellation.parse_parameters(prm);
           Mesh::MeshParameters mesh_parameters;
           mesh_parameters.parse_parameters(prm);
-          if (specimen.shape != Geometry::Specimen::Shape::rectangle)
-            throw InputError("Specimen/Shape = disc: the flat platens of the "
-                             "Brazilian test need the contact model, which is "
-                             "not implemented yet (issue 4); run a rectangle.");
+          if (specimen.shape == Geometry::Specimen::Shape::disc &&
+              model_parameters.platen_condition !=
+                Model::ModelParameters::PlatenCondition::contact)
+            throw InputError(
+              "Specimen/Shape = disc needs Model/Platen condition = contact: "
+              "a disc has no flat ends to prescribe displacements on.");
           const Geometry::GrainStructure structure(specimen,
                                                    tessellation,
                                                    materials);

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace grainczm
 {
@@ -31,11 +32,23 @@ namespace grainczm
                         "false: plane strain (default, as the 2D DEM model); "
                         "true: plane stress.");
       prm.declare_entry("Platen condition",
-                        "frictionless",
-                        Patterns::Selection("frictionless|bonded"),
-                        "How the platens hold the specimen's ends: "
-                        "frictionless (u_y prescribed, the ends free to "
-                        "expand) or bonded (u_x = 0 as well).");
+                        "contact",
+                        Patterns::Selection("contact|frictionless|bonded"),
+                        "How the platens load the specimen: contact (rigid "
+                        "platens, node-to-plane penalty contact with Coulomb "
+                        "friction; the Brazilian contact width grows by "
+                        "itself), frictionless (u_y prescribed on the ends, "
+                        "free to expand) or bonded (u_x = 0 as well).");
+      prm.declare_entry("Platen friction coefficient",
+                        "0.1",
+                        Patterns::Double(0),
+                        "Coulomb friction coefficient mu between the steel "
+                        "platens and the rock [-] (see doc/model.md).");
+      prm.declare_entry("Contact stiffness factor",
+                        "10",
+                        Patterns::Double(0),
+                        "Penalty stiffness of the platen contact as a "
+                        "multiple of the stiffest interface k_n [-].");
       prm.declare_entry("Confining stress (MPa)",
                         "0",
                         Patterns::Double(0),
@@ -49,10 +62,17 @@ namespace grainczm
     ModelParameters::parse_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Model");
-      plane_stress     = prm.get_bool("Plane stress");
-      platen_condition = prm.get("Platen condition") == "bonded" ?
-                           PlatenCondition::bonded :
-                           PlatenCondition::frictionless;
+      plane_stress                = prm.get_bool("Plane stress");
+      const std::string condition = prm.get("Platen condition");
+      platen_condition = condition == "bonded" ? PlatenCondition::bonded :
+                         condition == "frictionless" ?
+                                                 PlatenCondition::frictionless :
+                                                 PlatenCondition::contact;
+      platen_friction  = prm.get_double("Platen friction coefficient");
+      contact_stiffness_factor = prm.get_double("Contact stiffness factor");
+      if (platen_condition == PlatenCondition::contact &&
+          !(contact_stiffness_factor > 0))
+        throw InputError("Model/Contact stiffness factor must be > 0.");
       confining_stress = prm.get_double("Confining stress (MPa)") * 1e6;
       prm.leave_subsection();
     }
@@ -133,7 +153,62 @@ namespace grainczm
               n_bottom_faces += (id == Geometry::BoundaryPart::bottom);
               n_top_faces += (id == Geometry::BoundaryPart::top);
             }
-      if (n_bottom_faces == 0 || n_top_faces == 0)
+      const bool contact = parameters.platen_condition ==
+                           ModelParameters::PlatenCondition::contact;
+      if (contact)
+        {
+          // Candidate nodes: the ends of a rectangle, the whole rim of a
+          // disc (the upper half meets the top platen).
+          std::map<types::global_dof_index, ContactNode> nodes;
+          const double middle = 0.5 * (bottom_y + top_y);
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary())
+                {
+                  const auto id = static_cast<Geometry::BoundaryPart>(
+                    cell->face(f)->boundary_id());
+                  if (id != Geometry::BoundaryPart::top &&
+                      id != Geometry::BoundaryPart::bottom &&
+                      id != Geometry::BoundaryPart::rim)
+                    continue;
+                  for (const unsigned int v : cell->face(f)->vertex_indices())
+                    {
+                      const auto y_dof  = cell->face(f)->vertex_dof_index(v, 1);
+                      ContactNode &node = nodes[y_dof];
+                      node.dof_x        = cell->face(f)->vertex_dof_index(v, 0);
+                      node.dof_y        = y_dof;
+                      node.x0           = cell->face(f)->vertex(v)[0];
+                      node.y0           = cell->face(f)->vertex(v)[1];
+                      node.weight += 0.5 * cell->face(f)->measure();
+                      node.top =
+                        id == Geometry::BoundaryPart::top ||
+                        (id == Geometry::BoundaryPart::rim && node.y0 > middle);
+                    }
+                }
+          for (const auto &entry : nodes)
+            contact_nodes.push_back(entry.second);
+          double stiffest = 0;
+          for (unsigned int id = 1; id <= materials.n_interface_types(); ++id)
+            stiffest =
+              std::max(stiffest, materials.interface_type(id).normal_stiffness);
+          contact_stiffness = parameters.contact_stiffness_factor * stiffest;
+          bool touches_top = false, touches_bottom = false;
+          for (const auto &node : contact_nodes)
+            {
+              touches_top =
+                touches_top ||
+                (node.top && node.y0 >= top_y - 1e-9 * specimen_height);
+              touches_bottom =
+                touches_bottom ||
+                (!node.top && node.y0 <= bottom_y + 1e-9 * specimen_height);
+            }
+          if (!touches_top || !touches_bottom)
+            throw InputError(
+              "No node of the 'top'/'bottom' (or 'rim') boundary curves lies "
+              "on the platens' starting planes: the platens do not touch the "
+              "specimen (boundary ids 1, 3, 5; meshes/README.md).");
+        }
+      else if (n_bottom_faces == 0 || n_top_faces == 0)
         throw InputError(
           "The mesh has no faces on the 'bottom' or 'top' boundary "
           "curve: the platens do not touch the specimen (boundary "
@@ -320,6 +395,24 @@ namespace grainczm
     {
       boundary_values.clear();
       current_shortening = shortening;
+      if (parameters.platen_condition ==
+          ModelParameters::PlatenCondition::contact)
+        {
+          // The platens act through contact forces; without friction one
+          // node is held in x so that the specimen cannot slide away.
+          if (parameters.platen_friction == 0.)
+            {
+              const auto lowest = std::min_element(contact_nodes.begin(),
+                                                   contact_nodes.end(),
+                                                   [](const ContactNode &a,
+                                                      const ContactNode &b) {
+                                                     return a.y0 < b.y0;
+                                                   });
+              boundary_values.add_line(lowest->dof_x);
+            }
+          boundary_values.close();
+          return;
+        }
       const bool bonded =
         parameters.platen_condition == ModelParameters::PlatenCondition::bonded;
       for (const auto dof : bottom_y_dofs)
@@ -420,6 +513,48 @@ namespace grainczm
             }
         }
 
+      // Platens: node-to-plane penalty contact with Coulomb friction; the
+      // contact force F on a node enters as internal force -F.
+      for (auto &node : contact_nodes)
+        {
+          // Penetration from the displacement and the reference gap, not from
+          // absolute positions: y0 + u_y would lose u_y's last digits.
+          const double gap = node.top ? (top_y - node.y0) - current_shortening :
+                                        node.y0 - bottom_y;
+          const double penetration =
+            (node.top ? u[node.dof_y] : -u[node.dof_y]) - gap;
+          const double k    = contact_stiffness * node.weight;
+          node.normal_force = 0.;
+          node.trial_anchor = u[node.dof_x];
+          if (penetration < 0)
+            continue; // open: no force, the friction spring follows the node
+          node.normal_force        = k * penetration;
+          const double normal_sign = node.top ? -1. : 1.; // F_y direction
+          internal_force[node.dof_y] -= normal_sign * node.normal_force;
+          const double slip_trial = u[node.dof_x] - node.committed_anchor;
+          double       tangential = -k * slip_trial;
+          const double limit   = parameters.platen_friction * node.normal_force;
+          const bool   sliding = std::abs(tangential) > limit;
+          if (sliding)
+            tangential = (tangential > 0 ? limit : -limit);
+          node.trial_anchor =
+            sliding ? u[node.dof_x] + tangential / k : node.committed_anchor;
+          internal_force[node.dof_x] -= tangential;
+          if (with_tangent)
+            {
+              // d(penetration)/d(u_y) = +1 on top, -1 at the bottom.
+              const double dp = node.top ? 1. : -1.;
+              system_matrix.add(node.dof_y, node.dof_y, k);
+              if (!sliding)
+                system_matrix.add(node.dof_x, node.dof_x, k);
+              else
+                system_matrix.add(node.dof_x,
+                                  node.dof_y,
+                                  -(tangential > 0 ? 1. : -1.) *
+                                    parameters.platen_friction * k * dp);
+            }
+        }
+
       // Residual on the free DoFs; constrained rows become identities.
       for (unsigned int i = 0; i < rhs.size(); ++i)
         rhs[i] = homogeneous.is_constrained(i) ?
@@ -469,6 +604,8 @@ namespace grainczm
           point.committed_jump     = point.trial_jump;
           point.committed_traction = point.trial_traction;
         }
+      for (auto &node : contact_nodes)
+        node.committed_anchor = node.trial_anchor;
     }
 
     template <int dim>
@@ -476,6 +613,14 @@ namespace grainczm
     GrainModel<dim>::top_reaction() const
     {
       double sum = 0;
+      if (parameters.platen_condition ==
+          ModelParameters::PlatenCondition::contact)
+        {
+          for (const auto &node : contact_nodes)
+            if (node.top)
+              sum += node.normal_force;
+          return sum;
+        }
       // Compressing, the internal force on the top nodes points down.
       for (const auto dof : top_y_dofs)
         sum -= internal_force[dof];
@@ -487,6 +632,14 @@ namespace grainczm
     GrainModel<dim>::bottom_reaction() const
     {
       double sum = 0;
+      if (parameters.platen_condition ==
+          ModelParameters::PlatenCondition::contact)
+        {
+          for (const auto &node : contact_nodes)
+            if (!node.top)
+              sum += node.normal_force;
+          return sum;
+        }
       for (const auto dof : bottom_y_dofs)
         sum += internal_force[dof];
       return sum;
@@ -499,6 +652,8 @@ namespace grainczm
       double reactions = 0, stiffest = 0;
       for (const auto &line : homogeneous.get_lines())
         reactions += internal_force[line.index] * internal_force[line.index];
+      for (const auto &node : contact_nodes)
+        reactions += node.normal_force * node.normal_force;
       for (unsigned int m = 0; m < materials.n_minerals(); ++m)
         stiffest = std::max(stiffest, materials.mineral(m).youngs_modulus);
       // A floor when the reactions vanish (an unloaded or a fully broken

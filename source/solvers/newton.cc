@@ -25,6 +25,11 @@ namespace grainczm
         "25",
         Patterns::Integer(1),
         "Newton iterations before a step counts as failed [-].");
+      prm.declare_entry("Maximum line search halvings",
+                        "6",
+                        Patterns::Integer(0),
+                        "Times a Newton correction may be halved while it does "
+                        "not reduce the residual [-].");
       prm.leave_subsection();
     }
 
@@ -34,6 +39,8 @@ namespace grainczm
       prm.enter_subsection("Newton");
       tolerance      = prm.get_double("Tolerance");
       max_iterations = prm.get_integer("Maximum iterations");
+      max_line_search_halvings =
+        prm.get_integer("Maximum line search halvings");
       prm.leave_subsection();
       if (!(tolerance > 0))
         throw InputError("Newton/Tolerance must be > 0.");
@@ -70,7 +77,24 @@ namespace grainczm
           direct.initialize(model.tangent());
           direct.vmult(du, model.right_hand_side());
           model.distribute_correction(du);
-          u += du;
+          // Backtracking line search on the residual norm: the full step is
+          // taken whenever it reduces the residual (so quadratic convergence
+          // is kept near the solution); stick-slip and open-close switches of
+          // the platen contact otherwise make Newton cycle.
+          const double           before = model.right_hand_side().l2_norm();
+          double                 length = 1.;
+          dealii::Vector<double> start(u);
+          for (unsigned int halving = 0;; ++halving)
+            {
+              u = start;
+              u.add(length, du);
+              if (halving == parameters.max_line_search_halvings)
+                break;
+              model.assemble(u, false);
+              if (model.right_hand_side().l2_norm() < before)
+                break;
+              length /= 2;
+            }
         }
     }
 

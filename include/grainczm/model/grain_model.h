@@ -40,8 +40,13 @@ namespace grainczm
       enum class PlatenCondition
       {
         frictionless, ///< u_y prescribed, u_x free (one node fixed)
-        bonded        ///< u_x = 0 and u_y prescribed
+        bonded,       ///< u_x = 0 and u_y prescribed
+        contact       ///< rigid platens, penalty contact, Coulomb friction
       } platen_condition;
+      /// Coulomb friction coefficient between platen and specimen [-].
+      double platen_friction = 0.1;
+      /// Contact penalty stiffness / the largest interface k_n [-].
+      double contact_stiffness_factor = 10.;
       /// sigma_3 on the lateral sides [Pa] (biaxial test).
       double confining_stress = 0.;
 
@@ -63,6 +68,18 @@ namespace grainczm
       CohesiveLaw::History<dim> committed, trial;
       dealii::Tensor<1, dim>    committed_jump, trial_jump;
       dealii::Tensor<1, dim>    committed_traction, trial_traction;
+    };
+
+    /// A specimen node that a rigid platen can touch (node-to-plane).
+    struct ContactNode
+    {
+      dealii::types::global_dof_index dof_x, dof_y;
+      double                          x0, y0; ///< reference position [m]
+      double                          weight; ///< tributary length [m]
+      bool                            top;    ///< which platen it meets
+      /// Stick anchor of the friction spring (u_x where it sticks) [m].
+      double committed_anchor = 0., trial_anchor = 0.;
+      double normal_force = 0.; ///< trial, compression positive [N/m]
     };
 
     template <int dim>
@@ -168,6 +185,8 @@ namespace grainczm
       dealii::Vector<double>             rhs, internal_force, external_force;
       std::vector<CohesiveLaw::Law<dim>> laws;
       std::vector<InterfacePoint<dim>>   points;
+      std::vector<ContactNode>           contact_nodes;
+      double                             contact_stiffness; ///< [Pa/m]
       std::vector<dealii::types::global_dof_index> top_y_dofs, bottom_y_dofs,
         left_x_dofs, right_x_dofs;
       double specimen_width, specimen_height, bottom_y, top_y, left_x, right_x;

@@ -22,6 +22,7 @@ namespace grainczm
     {
       double       tolerance; ///< relative residual
       unsigned int max_iterations;
+      unsigned int max_line_search_halvings = 6;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
