@@ -8,6 +8,7 @@
 #include <grainczm/cohesive_law/softening_function.h>
 #include <grainczm/geometry/grain_structure.h>
 #include <grainczm/materials/material_library.h>
+#include <grainczm/mesh/grain_mesh.h>
 #include <grainczm/mesh/grain_mesh_reader.h>
 #include <grainczm/model/grain_model.h>
 #include <grainczm/solvers/newton.h>
@@ -349,6 +350,64 @@ TEST(Model, FrictionlessContactPlatensGivePlaneStrainModulus)
     specimen.model->top_reaction() / specimen.model->width();
   // The penalty (10 x k_n) adds a compliance of 2 / (10 k_n H): negligible.
   EXPECT_NEAR(stress / strain, E_plane, 0.005 * E_plane);
+}
+
+TEST(Model, ElasticBrazilianDiscCentreStress)
+{
+  // One mineral, stiff interfaces, a 20 mm disc of Voronoi grains pressed by
+  // the contact platens: the centre is in tension 2P / (pi D t).
+  const auto         materials = rock(2.3e5 * 1e4);
+  Geometry::Specimen disc;
+  disc.shape    = Geometry::Specimen::Shape::disc;
+  disc.diameter = 20e-3;
+  disc.width = disc.height = 0;
+  Geometry::TessellationParameters grains{
+    Geometry::TessellationParameters::Kind::voronoi, 3, 2., 0.1, 0.2};
+  const Geometry::GrainStructure structure(disc, grains, materials);
+  Mesh::MeshParameters           mesh_parameters{
+    Mesh::MeshParameters::ElementType::quadrilateral, 4., 0.};
+  const std::string path = ::testing::TempDir() + "brazilian.msh";
+  {
+    std::ofstream out(path);
+    Mesh::mesh_grain_structure(structure, mesh_parameters)
+      .write_msh(out, materials);
+  }
+  dealii::Triangulation<2> triangulation;
+  const auto data = Mesh::read_grain_mesh(path, materials, triangulation);
+  Model::ModelParameters parameters{
+    false, Model::ModelParameters::PlatenCondition::contact};
+  parameters.platen_friction = 0.1;
+  Model::GrainModel<2>   model(triangulation, data, materials, parameters);
+  dealii::Vector<double> u(model.n_dofs());
+  const double           total = 5e-6; // platen approach
+  for (unsigned int step = 1; step <= 4; ++step)
+    {
+      model.set_platen_shortening(total * step / 4);
+      ASSERT_TRUE(Solvers::newton_step(model, u, {1e-9, 40}).converged)
+        << "step " << step;
+      model.commit();
+    }
+  const double P        = model.top_reaction();
+  const double expected = 2 * P / (M_PI * disc.diameter);
+  // Mean horizontal stress over a small circle about the centre.
+  double       sum = 0;
+  unsigned int n   = 0;
+  for (unsigned int k = 0; k < 12; ++k)
+    for (const double r : {0., 0.3e-3, 0.6e-3})
+      {
+        const dealii::Point<2> p(10e-3 + r * std::cos(k * M_PI / 6),
+                                 10e-3 + r * std::sin(k * M_PI / 6));
+        sum += model.stress_at(u, p)[0][0];
+        ++n;
+      }
+  const double centre = sum / n;
+  std::cout << "Brazilian: P = " << P << " N/m, centre sigma_xx = " << centre
+            << " Pa, 2P/(pi D) = " << expected << " Pa (ratio "
+            << centre / expected << "), contact width "
+            << model.top_contact_width() * 1e3 << " mm" << std::endl;
+  EXPECT_NEAR(centre, expected, 0.03 * expected);
+  EXPECT_NEAR(model.bottom_reaction(), P, 1e-6 * P);
+  EXPECT_GT(model.top_contact_width(), 0.);
 }
 
 TEST(Model, PlatensMustTouchTheSpecimen)

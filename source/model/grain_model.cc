@@ -3,6 +3,8 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -705,6 +707,43 @@ namespace grainczm
     GrainModel<dim>::interface_work() const
     {
       return committed_interface_work;
+    }
+
+    template <int dim>
+    SymmetricTensor<2, dim>
+    GrainModel<dim>::stress_at(const Vector<double> &u,
+                               const Point<dim>     &p) const
+    {
+      const MappingQ1<dim> mapping;
+      const auto           found =
+        GridTools::find_active_cell_around_point(mapping, dof_handler, p);
+      const Quadrature<dim> quadrature(found.second);
+      FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients);
+      fe_values.reinit(found.first);
+      std::vector<SymmetricTensor<2, dim>> strain(1);
+      fe_values[FEValuesExtractors::Vector(0)].get_function_symmetric_gradients(
+        u, strain);
+      const auto  &mineral = materials.mineral(found.first->material_id());
+      const double E = mineral.youngs_modulus, nu = mineral.poisson_ratio;
+      const double mu     = E / (2 * (1 + nu));
+      double       lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
+      if (parameters.plane_stress)
+        lambda = 2 * lambda * mu / (lambda + 2 * mu);
+      return lambda * trace(strain[0]) * unit_symmetric_tensor<dim>() +
+             2 * mu * strain[0];
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::top_contact_width() const
+    {
+      // The tributary lengths of the nodes the platen presses on: for a
+      // contact narrower than an element, the one node's share.
+      double width = 0;
+      for (const auto &node : contact_nodes)
+        if (node.top && node.normal_force > 0)
+          width += node.weight;
+      return width;
     }
 
     template <int dim>

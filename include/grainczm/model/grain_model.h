@@ -2,6 +2,7 @@
 #define grainczm_model_grain_model_h
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
@@ -159,6 +160,16 @@ namespace grainczm
       /// Work done on the interfaces so far (committed) [J/m].
       double
       interface_work() const;
+
+      /// Stress in the grain at point @p p for displacement @p u [Pa].
+      dealii::SymmetricTensor<2, dim>
+      stress_at(const dealii::Vector<double> &u,
+                const dealii::Point<dim>     &p) const;
+
+      /// Width of the contact zone of the top platen: the summed tributary
+      /// lengths of the nodes it presses on [m] (0 without contact platens).
+      double
+      top_contact_width() const;
 
       /// Number of interface points in each CohesiveLaw::CrackState.
       std::array<unsigned int, CohesiveLaw::n_crack_states>
