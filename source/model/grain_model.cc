@@ -99,6 +99,12 @@ namespace grainczm
             " has material id " + std::to_string(cell->material_id()) +
             ", but the material file defines minerals 0.." +
             std::to_string(materials.n_minerals() - 1) + " only.");
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->n_vertices() != GeometryInfo<dim>::vertices_per_cell)
+          throw InputError(
+            "The model needs quadrilateral cells (Mesh/Element type = "
+            "quadrilateral): grainczm meshes and reads triangles, but "
+            "the model has no simplex element yet.");
       for (unsigned int id = 1; id <= materials.n_interface_types(); ++id)
         laws.emplace_back(materials.interface_properties(id));
       setup_dofs();
