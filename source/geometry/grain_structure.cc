@@ -37,10 +37,35 @@ namespace grainczm
       using CPoint  = Kernel::Point_2;
       constexpr unsigned int dummy = static_cast<unsigned int>(-1);
 
-      double
-      cross(const Point &o, const Point &a, const Point &b)
+      // A grain's vertex list with vertices renamed by @p rename: sides that
+      // collapse to a point disappear, the side that remains keeping its own
+      // arc flag.
+      template <typename Rename>
+      void
+      relabel(const std::vector<unsigned int> &old,
+              const std::vector<bool>         &old_arcs,
+              const Rename                    &rename,
+              std::vector<unsigned int>       &v,
+              std::vector<bool>               &arcs)
       {
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+        v.clear();
+        arcs.clear();
+        for (unsigned int k = 0; k < old.size(); ++k)
+          {
+            const unsigned int id = rename(old[k]);
+            if (!v.empty() && v.back() == id)
+              {
+                arcs.back() = old_arcs[k];
+                continue;
+              }
+            v.push_back(id);
+            arcs.push_back(old_arcs[k]);
+          }
+        while (v.size() > 1 && v.front() == v.back())
+          {
+            v.pop_back();
+            arcs.pop_back();
+          }
       }
 
       double
@@ -186,6 +211,38 @@ namespace grainczm
     {
       return shape == Shape::rectangle ? width * height :
                                          M_PI * diameter * diameter / 4;
+    }
+
+    Point
+    Specimen::centre() const
+    {
+      return shape == Shape::disc ? Point{diameter / 2, diameter / 2} :
+                                    Point{width / 2, height / 2};
+    }
+
+    double
+    Specimen::tolerance() const
+    {
+      return 1e-9 * (shape == Shape::disc ? diameter : std::max(width, height));
+    }
+
+    bool
+    Specimen::on_boundary(const Point &p) const
+    {
+      const double tol = tolerance();
+      if (shape == Shape::disc)
+        return std::abs(distance(p, centre()) - diameter / 2) < tol;
+      return std::abs(p[0]) < tol || std::abs(p[1]) < tol ||
+             std::abs(p[0] - width) < tol || std::abs(p[1] - height) < tol;
+    }
+
+    bool
+    Specimen::is_corner(const Point &p) const
+    {
+      const double tol = tolerance();
+      return shape == Shape::rectangle &&
+             (std::abs(p[0]) < tol || std::abs(p[0] - width) < tol) &&
+             (std::abs(p[1]) < tol || std::abs(p[1] - height) < tol);
     }
 
     void
@@ -743,27 +800,13 @@ namespace grainczm
     void
     GrainStructure::merge_short_edges()
     {
-      const Point  centre    = {specimen_.diameter / 2, specimen_.diameter / 2};
-      const double radius    = specimen_.diameter / 2;
-      const double size      = specimen_.shape == Specimen::Shape::disc ?
-                                 specimen_.diameter :
-                                 std::max(specimen_.width, specimen_.height);
-      const double tolerance = 1e-9 * size;
+      const Point  centre      = specimen_.centre();
+      const double radius      = specimen_.diameter / 2;
       const auto   on_boundary = [&](const Point &p) {
-        if (specimen_.shape == Specimen::Shape::disc)
-          return std::abs(distance(p, centre) - radius) < tolerance;
-        return std::abs(p[0]) < tolerance || std::abs(p[1]) < tolerance ||
-               std::abs(p[0] - specimen_.width) < tolerance ||
-               std::abs(p[1] - specimen_.height) < tolerance;
+        return specimen_.on_boundary(p);
       };
       const auto is_corner = [&](const Point &p) {
-        if (specimen_.shape == Specimen::Shape::disc)
-          return false;
-        const bool x = std::abs(p[0]) < tolerance ||
-                       std::abs(p[0] - specimen_.width) < tolerance;
-        const bool y = std::abs(p[1]) < tolerance ||
-                       std::abs(p[1] - specimen_.height) < tolerance;
-        return x && y;
+        return specimen_.is_corner(p);
       };
 
       // Each merge removes one vertex, so the loop ends.
@@ -832,27 +875,13 @@ namespace grainczm
               bool                           allowed = true;
               for (unsigned int g = 0; g < grains_.size() && allowed; ++g)
                 {
-                  std::vector<unsigned int> &v    = new_vertices[g];
-                  std::vector<bool>         &arcs = new_arcs[g];
-                  const auto                &old  = grains_[g].vertices;
-                  for (unsigned int k = 0; k < old.size(); ++k)
-                    {
-                      const unsigned int id = old[k] == b ? a : old[k];
-                      if (!v.empty() && v.back() == id)
-                        {
-                          // The collapsed side disappears; the side that
-                          // remains keeps its own arc flag.
-                          arcs.back() = arc_after[g][k];
-                          continue;
-                        }
-                      v.push_back(id);
-                      arcs.push_back(arc_after[g][k]);
-                    }
-                  if (v.size() > 1 && v.front() == v.back())
-                    {
-                      v.pop_back();
-                      arcs.pop_back();
-                    }
+                  std::vector<unsigned int> &v = new_vertices[g];
+                  relabel(
+                    grains_[g].vertices,
+                    arc_after[g],
+                    [&](const unsigned int id) { return id == b ? a : id; },
+                    v,
+                    new_arcs[g]);
                   if (v.size() < 3)
                     {
                       if (g == edge.grain[0] || g == edge.grain[1])
@@ -891,11 +920,8 @@ namespace grainczm
       const Grain &grain = grains_[g];
       if (grain.vertices.size() != 3)
         return false;
-      const Point  centre    = {specimen_.diameter / 2, specimen_.diameter / 2};
-      const double size      = specimen_.shape == Specimen::Shape::disc ?
-                                 specimen_.diameter :
-                                 std::max(specimen_.width, specimen_.height);
-      const double tolerance = 1e-9 * size;
+      const Point  centre    = specimen_.centre();
+      const double tolerance = specimen_.tolerance();
       // Tiny: no side longer than three times the merge threshold.
       for (unsigned int k = 0; k < 3; ++k)
         if (distance(vertices_[grain.vertices[k]],
@@ -903,12 +929,7 @@ namespace grainczm
             3 * parameters_.minimum_edge_fraction * local_size)
           return false;
       const auto on_boundary = [&](const Point &p) {
-        if (specimen_.shape == Specimen::Shape::disc)
-          return std::abs(distance(p, centre) - specimen_.diameter / 2) <
-                 tolerance;
-        return std::abs(p[0]) < tolerance || std::abs(p[1]) < tolerance ||
-               std::abs(p[0] - specimen_.width) < tolerance ||
-               std::abs(p[1] - specimen_.height) < tolerance;
+        return specimen_.on_boundary(p);
       };
       std::vector<Point> boundary_points;
       for (const unsigned int v : grain.vertices)
@@ -924,11 +945,7 @@ namespace grainczm
           // as a single point, a corner if one of them is.
           const Point &a = boundary_points[0], &b = boundary_points[1];
           const auto   is_corner = [&](const Point &p) {
-            return specimen_.shape == Specimen::Shape::rectangle &&
-                   (std::abs(p[0]) < tolerance ||
-                    std::abs(p[0] - specimen_.width) < tolerance) &&
-                   (std::abs(p[1]) < tolerance ||
-                    std::abs(p[1] - specimen_.height) < tolerance);
+            return specimen_.is_corner(p);
           };
           if (is_corner(a) && is_corner(b))
             return false;
@@ -982,23 +999,7 @@ namespace grainczm
             continue;
           std::vector<unsigned int> v;
           std::vector<bool>         arcs;
-          const auto               &old = grains_[other].vertices;
-          for (unsigned int k = 0; k < old.size(); ++k)
-            {
-              const unsigned int id = mapped(old[k]);
-              if (!v.empty() && v.back() == id)
-                {
-                  arcs.back() = arc_after[other][k];
-                  continue;
-                }
-              v.push_back(id);
-              arcs.push_back(arc_after[other][k]);
-            }
-          while (v.size() > 1 && v.front() == v.back())
-            {
-              v.pop_back();
-              arcs.pop_back();
-            }
+          relabel(grains_[other].vertices, arc_after[other], mapped, v, arcs);
           grains_[other].vertices = v;
           arc_after[other]        = arcs;
         }

@@ -52,6 +52,22 @@ namespace grainczm
       double
       area() const;
 
+      /// The disc's centre, or the rectangle's.
+      Point
+      centre() const;
+
+      /// Geometric tolerance: 1e-9 of the specimen's size [m].
+      double
+      tolerance() const;
+
+      /// Whether @p p lies on the outer boundary (within tolerance()).
+      bool
+      on_boundary(const Point &p) const;
+
+      /// Whether @p p is a corner of the rectangle.
+      bool
+      is_corner(const Point &p) const;
+
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void
