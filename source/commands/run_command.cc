@@ -214,7 +214,9 @@ namespace grainczm
         }
       statistics << ",newton_iterations\n" << std::setprecision(10);
 
-      dealii::Vector<double> u(model.n_dofs()), trial(model.n_dofs());
+      dealii::Vector<double> u(model.n_dofs()), trial(model.n_dofs()),
+        last_increment(model.n_dofs());
+      double        last_step_size = 0.;
       double        displacement = 0, external_work = 0, previous_force = 0;
       const double  increment = run.final_shortening / run.n_steps;
       unsigned int  step      = 0;
@@ -229,7 +231,12 @@ namespace grainczm
               if (std::abs(displacement + step_size) >
                   std::abs(run.final_shortening))
                 step_size = run.final_shortening - displacement;
+              // Predictor: extrapolate the last accepted increment, scaled
+              // to this step (the contact and interface states then start
+              // close to their new values).
               trial = u;
+              if (last_step_size != 0.)
+                trial.add(step_size / last_step_size, last_increment);
               model.set_platen_shortening(displacement + step_size);
               result = Solvers::newton_step(model, trial, newton);
               if (result.converged)
@@ -247,7 +254,10 @@ namespace grainczm
                      "issue 6). Every accepted step is in statistics.csv.\n";
               break;
             }
-          u = trial;
+          last_increment = trial;
+          last_increment -= u;
+          last_step_size = step_size;
+          u              = trial;
           model.commit();
           ++step;
           const double force = model.top_reaction();
