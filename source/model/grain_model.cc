@@ -327,10 +327,24 @@ namespace grainczm
                 }
               point.rotation = rotation;
               point.weight   = 0.5 * pair.length;
+              point.position = face_a->vertex(v);
               point.law      = pair.interface_type - 1;
               points.push_back(point);
             }
         }
+    }
+
+    template <int dim>
+    std::pair<double, double>
+    GrainModel<dim>::lame_parameters(const unsigned int mineral_index) const
+    {
+      const auto  &mineral = materials.mineral(mineral_index);
+      const double E = mineral.youngs_modulus, nu = mineral.poisson_ratio;
+      const double mu     = E / (2 * (1 + nu));
+      double       lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
+      if (parameters.plane_stress) // sigma_zz = 0 instead of eps_zz = 0
+        lambda = 2 * lambda * mu / (lambda + 2 * mu);
+      return {lambda, mu};
     }
 
     template <int dim>
@@ -347,12 +361,7 @@ namespace grainczm
       const FEValuesExtractors::Vector     displacement(0);
       for (const auto &cell : dof_handler.active_cell_iterators())
         {
-          const auto  &mineral = materials.mineral(cell->material_id());
-          const double E = mineral.youngs_modulus, nu = mineral.poisson_ratio;
-          const double mu     = E / (2 * (1 + nu));
-          double       lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
-          if (parameters.plane_stress)
-            lambda = 2 * lambda * mu / (lambda + 2 * mu);
+          const auto [lambda, mu] = lame_parameters(cell->material_id());
           fe_values.reinit(cell);
           cell_matrix = 0;
           for (unsigned int q = 0; q < quadrature.size(); ++q)
@@ -729,14 +738,55 @@ namespace grainczm
       std::vector<SymmetricTensor<2, dim>> strain(1);
       fe_values[FEValuesExtractors::Vector(0)].get_function_symmetric_gradients(
         u, strain);
-      const auto  &mineral = materials.mineral(found.first->material_id());
-      const double E = mineral.youngs_modulus, nu = mineral.poisson_ratio;
-      const double mu     = E / (2 * (1 + nu));
-      double       lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
-      if (parameters.plane_stress)
-        lambda = 2 * lambda * mu / (lambda + 2 * mu);
+      const auto [lambda, mu] = lame_parameters(found.first->material_id());
       return lambda * trace(strain[0]) * unit_symmetric_tensor<dim>() +
              2 * mu * strain[0];
+    }
+
+    template <int dim>
+    const std::vector<InterfacePoint<dim>> &
+    GrainModel<dim>::interface_points() const
+    {
+      return points;
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::cell_stresses(const Vector<double> &u,
+                                   Vector<double>       &xx,
+                                   Vector<double>       &yy,
+                                   Vector<double>       &xy) const
+    {
+      xx.reinit(triangulation.n_active_cells());
+      yy.reinit(triangulation.n_active_cells());
+      xy.reinit(triangulation.n_active_cells());
+      const QGauss<dim>                    quadrature(2);
+      FEValues<dim>                        fe_values(fe,
+                              quadrature,
+                              update_gradients | update_JxW_values);
+      std::vector<SymmetricTensor<2, dim>> strain(quadrature.size());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          fe_values.reinit(cell);
+          fe_values[FEValuesExtractors::Vector(0)]
+            .get_function_symmetric_gradients(u, strain);
+          const auto [lambda, mu] = lame_parameters(cell->material_id());
+          SymmetricTensor<2, dim> mean;
+          double                  area = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              mean +=
+                (lambda * trace(strain[q]) * unit_symmetric_tensor<dim>() +
+                 2 * mu * strain[q]) *
+                fe_values.JxW(q);
+              area += fe_values.JxW(q);
+            }
+          mean /= area;
+          const auto c = cell->active_cell_index();
+          xx[c]        = mean[0][0];
+          yy[c]        = mean[1][1];
+          xy[c]        = mean[0][1];
+        }
     }
 
     template <int dim>

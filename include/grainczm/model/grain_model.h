@@ -16,6 +16,7 @@
 #include <grainczm/mesh/grain_mesh_reader.h>
 
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace grainczm
@@ -64,8 +65,9 @@ namespace grainczm
       std::array<dealii::types::global_dof_index, dim> dofs_a, dofs_b;
       /// Rows: normal (from grain a to grain b), tangent(s).
       dealii::Tensor<2, dim>    rotation;
-      double                    weight; ///< tributary length [m]
-      unsigned int              law;    ///< index into laws
+      double                    weight;   ///< tributary length [m]
+      dealii::Point<dim>        position; ///< of the node pair [m]
+      unsigned int              law;      ///< index into laws
       CohesiveLaw::History<dim> committed, trial;
       dealii::Tensor<1, dim>    committed_jump, trial_jump;
       dealii::Tensor<1, dim>    committed_traction, trial_traction;
@@ -171,6 +173,17 @@ namespace grainczm
       double
       top_contact_width() const;
 
+      /// The interface points, two per interface pair, in pair order.
+      const std::vector<InterfacePoint<dim>> &
+      interface_points() const;
+
+      /// Cell-averaged stress (xx, yy, xy) of every active cell [Pa].
+      void
+      cell_stresses(const dealii::Vector<double> &u,
+                    dealii::Vector<double>       &xx,
+                    dealii::Vector<double>       &yy,
+                    dealii::Vector<double>       &xy) const;
+
       /// Number of interface points in each CohesiveLaw::CrackState.
       std::array<unsigned int, CohesiveLaw::n_crack_states>
       crack_state_counts() const;
@@ -182,6 +195,9 @@ namespace grainczm
       setup_interface_points();
       void
       assemble_grain_stiffness();
+      /// Lame's lambda and mu of a mineral, plane strain or plane stress.
+      std::pair<double, double>
+      lame_parameters(const unsigned int mineral) const;
 
       const dealii::Triangulation<dim> &triangulation;
       const Mesh::GrainMeshData        &mesh_data;
