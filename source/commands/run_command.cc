@@ -9,6 +9,7 @@
 #include <grainczm/mesh/grain_mesh.h>
 #include <grainczm/mesh/grain_mesh_reader.h>
 #include <grainczm/model/grain_model.h>
+#include <grainczm/output/snapshots.h>
 #include <grainczm/solvers/newton.h>
 
 #include <algorithm>
@@ -34,6 +35,7 @@ namespace grainczm
         unsigned int n_steps;
         unsigned int max_cut_backs;
         std::string  output_directory;
+        unsigned int output_every;
 
         static void
         declare_parameters(ParameterHandler &prm)
@@ -60,6 +62,13 @@ namespace grainczm
                             Patterns::Integer(0),
                             "Times a step whose Newton iteration fails is "
                             "halved before the run stops [-].");
+          prm.declare_entry(
+            "Snapshot every (steps)",
+            "5",
+            Patterns::Integer(0),
+            "Write solution-NNNN.vtu and interfaces-NNNN.vtu "
+            "(with .pvd series) every this many accepted "
+            "steps, and after the last; 0: after the last only.");
           prm.declare_entry("Output directory",
                             "output/run",
                             Patterns::DirectoryName(),
@@ -78,6 +87,7 @@ namespace grainczm
           n_steps          = prm.get_integer("Number of steps");
           max_cut_backs    = prm.get_integer("Maximum step cut-backs");
           output_directory = prm.get("Output directory");
+          output_every     = prm.get_integer("Snapshot every (steps)");
           prm.leave_subsection();
           if (final_shortening == 0.)
             throw InputError(
@@ -216,11 +226,12 @@ namespace grainczm
 
       dealii::Vector<double> u(model.n_dofs()), trial(model.n_dofs()),
         last_increment(model.n_dofs());
-      double        last_step_size = 0.;
-      double        displacement = 0, external_work = 0, previous_force = 0;
-      const double  increment = run.final_shortening / run.n_steps;
-      unsigned int  step      = 0;
-      dealii::Timer timer;
+      double            last_step_size = 0.;
+      double            displacement = 0, external_work = 0, previous_force = 0;
+      const double      increment = run.final_shortening / run.n_steps;
+      unsigned int      step      = 0;
+      dealii::Timer     timer;
+      Output::Snapshots snapshots(out);
       while (std::abs(displacement) <
              std::abs(run.final_shortening) * (1 - 1e-12))
         {
@@ -281,26 +292,14 @@ namespace grainczm
               << std::setw(12) << force / model.width() * 1e-6
               << " MPa  Newton " << result.iterations << "\n";
           log.flush();
+          if (run.output_every > 0 && step % run.output_every == 0)
+            snapshots.write(step, displacement, model, data, u, triangulation);
         }
       log << "Done: " << step << " steps in " << timer.wall_time()
           << " s; results in " << out.string() << "\n";
 
-      dealii::DataOut<2>     data_out;
-      dealii::Vector<double> mineral(triangulation.n_active_cells());
-      for (const auto &cell : triangulation.active_cell_iterators())
-        mineral[cell->active_cell_index()] = cell->material_id();
-      data_out.attach_dof_handler(model.get_dof_handler());
-      data_out.add_data_vector(
-        u,
-        std::vector<std::string>(2, "displacement"),
-        dealii::DataOut<2>::type_dof_data,
-        std::vector<
-          dealii::DataComponentInterpretation::DataComponentInterpretation>(
-          2, dealii::DataComponentInterpretation::component_is_part_of_vector));
-      data_out.add_data_vector(mineral, "mineral");
-      data_out.build_patches();
-      std::ofstream vtu(out / "solution.vtu");
-      data_out.write_vtu(vtu);
+      if (run.output_every == 0 || step % run.output_every != 0)
+        snapshots.write(step, displacement, model, data, u, triangulation);
     }
   } // namespace Commands
 } // namespace grainczm

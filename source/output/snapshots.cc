@@ -1,0 +1,127 @@
+#include <deal.II/numerics/data_out.h>
+
+#include <grainczm/output/snapshots.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+
+namespace grainczm
+{
+  namespace Output
+  {
+    namespace
+    {
+      void
+      write_interfaces(const std::filesystem::path &file,
+                       const Model::GrainModel<2>  &model,
+                       const Mesh::GrainMeshData   &data)
+      {
+        // Two interface points per pair, in pair order: one line cell each.
+        const auto       &points = model.interface_points();
+        const std::size_t n      = data.interfaces.size();
+        std::ofstream     out(file);
+        out << std::setprecision(9)
+            << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
+               "version=\"0.1\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\""
+            << 2 * n << "\" NumberOfCells=\"" << n
+            << "\">\n<Points>\n<DataArray "
+            << "type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+        for (const auto &p : points)
+          out << p.position[0] << ' ' << p.position[1] << " 0\n";
+        out << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" "
+               "Name=\"connectivity\" format=\"ascii\">\n";
+        for (std::size_t i = 0; i < n; ++i)
+          out << 2 * i << ' ' << 2 * i + 1 << '\n';
+        out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
+               "format=\"ascii\">\n";
+        for (std::size_t i = 0; i < n; ++i)
+          out << 2 * (i + 1) << '\n';
+        out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
+               "format=\"ascii\">\n";
+        for (std::size_t i = 0; i < n; ++i)
+          out << "3\n";
+        out << "</DataArray>\n</Cells>\n<PointData>\n";
+        using Point      = Model::InterfacePoint<2>;
+        const auto field = [&](const char *name, const auto &value) {
+          out << "<DataArray type=\"Float64\" Name=\"" << name
+              << "\" format=\"ascii\">\n";
+          for (const Point &p : points)
+            out << value(p) << '\n';
+          out << "</DataArray>\n";
+        };
+        field("damage", [](const Point &p) { return p.committed.max_damage; });
+        field("opening_m", [](const Point &p) { return p.committed_jump[0]; });
+        field("slip_m", [](const Point &p) { return p.committed_jump[1]; });
+        field("normal_traction_Pa",
+              [](const Point &p) { return p.committed_traction[0]; });
+        field("shear_traction_Pa",
+              [](const Point &p) { return p.committed_traction[1]; });
+        field("crack_state", [](const Point &p) {
+          return static_cast<int>(p.committed.crack_state());
+        });
+        out << "</PointData>\n<CellData>\n<DataArray type=\"Int32\" "
+               "Name=\"interface_type\" format=\"ascii\">\n";
+        for (const auto &pair : data.interfaces)
+          out << pair.interface_type << '\n';
+        out
+          << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+      }
+    } // namespace
+
+    Snapshots::Snapshots(const std::filesystem::path &directory)
+        : directory(directory)
+    {}
+
+    void
+    Snapshots::write(const unsigned int              step,
+                     const double                    time,
+                     const Model::GrainModel<2>     &model,
+                     const Mesh::GrainMeshData      &data,
+                     const dealii::Vector<double>   &u,
+                     const dealii::Triangulation<2> &triangulation)
+    {
+      char number[16];
+      std::snprintf(number, sizeof(number), "%04u", step);
+      const std::string grains_file =
+        std::string("solution-") + number + ".vtu";
+      const std::string interfaces_file =
+        std::string("interfaces-") + number + ".vtu";
+
+      dealii::Vector<double> mineral(triangulation.n_active_cells()),
+        grain(triangulation.n_active_cells()), xx, yy, xy;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          mineral[cell->active_cell_index()] = cell->material_id();
+          grain[cell->active_cell_index()] =
+            data.cell_grain[cell->active_cell_index()];
+        }
+      model.cell_stresses(u, xx, yy, xy);
+      dealii::DataOut<2> data_out;
+      data_out.attach_dof_handler(model.get_dof_handler());
+      data_out.add_data_vector(
+        u,
+        std::vector<std::string>(2, "displacement"),
+        dealii::DataOut<2>::type_dof_data,
+        std::vector<
+          dealii::DataComponentInterpretation::DataComponentInterpretation>(
+          2, dealii::DataComponentInterpretation::component_is_part_of_vector));
+      data_out.add_data_vector(mineral, "mineral");
+      data_out.add_data_vector(grain, "grain");
+      data_out.add_data_vector(xx, "stress_xx");
+      data_out.add_data_vector(yy, "stress_yy");
+      data_out.add_data_vector(xy, "stress_xy");
+      data_out.build_patches();
+      std::ofstream grains_out(directory / grains_file);
+      data_out.write_vtu(grains_out);
+
+      write_interfaces(directory / interfaces_file, model, data);
+      grains_series.emplace_back(time, grains_file);
+      interfaces_series.emplace_back(time, interfaces_file);
+      std::ofstream pvd(directory / "solution.pvd");
+      dealii::DataOutBase::write_pvd_record(pvd, grains_series);
+      std::ofstream pvd_interfaces(directory / "interfaces.pvd");
+      dealii::DataOutBase::write_pvd_record(pvd_interfaces, interfaces_series);
+    }
+  } // namespace Output
+} // namespace grainczm
