@@ -11,6 +11,7 @@
 #include <grainczm/materials/material_library.h>
 #include <grainczm/mesh/grain_mesh.h>
 #include <grainczm/mesh/grain_mesh_reader.h>
+#include <grainczm/output/line_cells_vtu.h>
 
 #include <cmath>
 #include <filesystem>
@@ -87,39 +88,17 @@ namespace grainczm
         std::vector<dealii::Triangulation<2>::active_cell_iterator> cells;
         for (const auto &cell : triangulation.active_cell_iterators())
           cells.push_back(cell);
-        std::ofstream out(file);
-        const auto    n = data.interfaces.size();
-        out
-          << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
-             "version=\"0.1\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\""
-          << 2 * n << "\" NumberOfCells=\"" << n << "\">\n<Points>\n"
-          << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-        out << std::setprecision(10);
+        Output::LineCells   lines;
+        std::vector<double> types;
         for (const auto &pair : data.interfaces)
           {
             const auto face = cells[pair.cell_a]->face(pair.face_a);
             for (unsigned int v = 0; v < 2; ++v)
-              out << face->vertex(v)[0] << ' ' << face->vertex(v)[1] << " 0\n";
+              lines.points.push_back({face->vertex(v)[0], face->vertex(v)[1]});
+            types.push_back(pair.interface_type);
           }
-        out << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" "
-               "Name=\"connectivity\" format=\"ascii\">\n";
-        for (std::size_t i = 0; i < n; ++i)
-          out << 2 * i << ' ' << 2 * i + 1 << '\n';
-        out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
-               "format=\"ascii\">\n";
-        for (std::size_t i = 0; i < n; ++i)
-          out << 2 * (i + 1) << '\n';
-        out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
-               "format=\"ascii\">\n";
-        for (std::size_t i = 0; i < n; ++i)
-          out << "3\n";
-        out
-          << "</DataArray>\n</Cells>\n<CellData Scalars=\"interface_type\">\n"
-             "<DataArray type=\"Int32\" Name=\"interface_type\" format=\"ascii\">\n";
-        for (const auto &pair : data.interfaces)
-          out << pair.interface_type << '\n';
-        out
-          << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+        lines.cell_data.emplace_back("interface_type", types);
+        Output::write_line_cells_vtu(file, lines);
       }
     } // namespace
 

@@ -1,5 +1,6 @@
 #include <deal.II/numerics/data_out.h>
 
+#include <grainczm/output/line_cells_vtu.h>
 #include <grainczm/output/snapshots.h>
 
 #include <cstdio>
@@ -18,37 +19,15 @@ namespace grainczm
                        const Mesh::GrainMeshData   &data)
       {
         // Two interface points per pair, in pair order: one line cell each.
-        const auto       &points = model.interface_points();
-        const std::size_t n      = data.interfaces.size();
-        std::ofstream     out(file);
-        out << std::setprecision(9)
-            << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
-               "version=\"0.1\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\""
-            << 2 * n << "\" NumberOfCells=\"" << n
-            << "\">\n<Points>\n<DataArray "
-            << "type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-        for (const auto &p : points)
-          out << p.position[0] << ' ' << p.position[1] << " 0\n";
-        out << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" "
-               "Name=\"connectivity\" format=\"ascii\">\n";
-        for (std::size_t i = 0; i < n; ++i)
-          out << 2 * i << ' ' << 2 * i + 1 << '\n';
-        out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
-               "format=\"ascii\">\n";
-        for (std::size_t i = 0; i < n; ++i)
-          out << 2 * (i + 1) << '\n';
-        out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
-               "format=\"ascii\">\n";
-        for (std::size_t i = 0; i < n; ++i)
-          out << "3\n";
-        out << "</DataArray>\n</Cells>\n<PointData>\n";
-        using Point      = Model::InterfacePoint<2>;
+        using Point = Model::InterfacePoint<2>;
+        LineCells cells;
+        for (const Point &p : model.interface_points())
+          cells.points.push_back({p.position[0], p.position[1]});
         const auto field = [&](const char *name, const auto &value) {
-          out << "<DataArray type=\"Float64\" Name=\"" << name
-              << "\" format=\"ascii\">\n";
-          for (const Point &p : points)
-            out << value(p) << '\n';
-          out << "</DataArray>\n";
+          std::vector<double> values;
+          for (const Point &p : model.interface_points())
+            values.push_back(value(p));
+          cells.point_data.emplace_back(name, values);
         };
         field("damage", [](const Point &p) { return p.committed.max_damage; });
         field("opening_m", [](const Point &p) { return p.committed_jump[0]; });
@@ -58,14 +37,13 @@ namespace grainczm
         field("shear_traction_Pa",
               [](const Point &p) { return p.committed_traction[1]; });
         field("crack_state", [](const Point &p) {
-          return static_cast<int>(p.committed.crack_state());
+          return static_cast<double>(p.committed.crack_state());
         });
-        out << "</PointData>\n<CellData>\n<DataArray type=\"Int32\" "
-               "Name=\"interface_type\" format=\"ascii\">\n";
+        std::vector<double> types;
         for (const auto &pair : data.interfaces)
-          out << pair.interface_type << '\n';
-        out
-          << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+          types.push_back(pair.interface_type);
+        cells.cell_data.emplace_back("interface_type", types);
+        write_line_cells_vtu(file, cells);
       }
     } // namespace
 
