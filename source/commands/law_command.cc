@@ -1,4 +1,5 @@
 #include <grainczm/base/exceptions.h>
+#include <grainczm/base/output_directory.h>
 #include <grainczm/base/parameter_file.h>
 #include <grainczm/cohesive_law/point_driver.h>
 #include <grainczm/cohesive_law/softening_function.h>
@@ -168,16 +169,10 @@ namespace grainczm
                          " does not exist; allowed: 1.." +
                          std::to_string(materials.n_interface_types()) + ".");
 
-      const std::filesystem::path out_dir(demo.output_directory);
-      std::error_code             error;
-      std::filesystem::create_directories(out_dir, error);
-      if (error)
-        throw InputError("Law demonstration/Output directory: cannot create '" +
-                         demo.output_directory + "': " + error.message());
-      {
-        std::ofstream resolved(out_dir / "parameters.prm");
-        prm.print_parameters(resolved, ParameterHandler::PRM);
-      }
+      const std::filesystem::path out_dir =
+        prepare_output_directory(demo.output_directory,
+                                 "Law demonstration/Output directory",
+                                 prm);
 
       const auto props = materials.interface_properties(demo.interface_type);
       const CohesiveLaw::Law<2> law(props);

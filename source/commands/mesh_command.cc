@@ -5,6 +5,7 @@
 #include <deal.II/numerics/data_out.h>
 
 #include <grainczm/base/exceptions.h>
+#include <grainczm/base/output_directory.h>
 #include <grainczm/base/parameter_file.h>
 #include <grainczm/commands/commands.h>
 #include <grainczm/geometry/grain_structure.h>
@@ -66,18 +67,6 @@ namespace grainczm
         }
       };
 
-      void
-      make_directory(const std::filesystem::path &path,
-                     const std::string           &entry)
-      {
-        if (path.empty())
-          return;
-        std::error_code error;
-        std::filesystem::create_directories(path, error);
-        if (error)
-          throw InputError(entry + ": cannot create '" + path.string() +
-                           "': " + error.message());
-      }
 
       // The grain-boundary segments as VTU line cells, coloured by type.
       void
@@ -140,14 +129,11 @@ namespace grainczm
       MeshOutput output;
       output.parse_parameters(prm);
 
-      const std::filesystem::path out_dir(output.directory);
-      make_directory(out_dir, "Mesh output/Output directory");
-      make_directory(std::filesystem::path(output.mesh_file).parent_path(),
-                     "Mesh output/Mesh file");
-      {
-        std::ofstream resolved(out_dir / "parameters.prm");
-        prm.print_parameters(resolved, ParameterHandler::PRM);
-      }
+      const std::filesystem::path out_dir =
+        prepare_output_directory(output.directory,
+                                 "Mesh output/Output directory",
+                                 prm);
+      create_parent_directory(output.mesh_file, "Mesh output/Mesh file");
 
       dealii::Timer                  timer;
       const Geometry::GrainStructure structure(specimen,

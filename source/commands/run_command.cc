@@ -2,6 +2,7 @@
 #include <deal.II/numerics/data_out.h>
 
 #include <grainczm/base/exceptions.h>
+#include <grainczm/base/output_directory.h>
 #include <grainczm/base/parameter_file.h>
 #include <grainczm/commands/commands.h>
 #include <grainczm/geometry/grain_structure.h>
@@ -159,16 +160,10 @@ namespace grainczm
       RunParameters run;
       run.parse_parameters(prm);
 
-      const std::filesystem::path out(run.output_directory);
-      std::error_code             error;
-      std::filesystem::create_directories(out, error);
-      if (error)
-        throw InputError("Run/Output directory: cannot create '" +
-                         run.output_directory + "': " + error.message());
-      {
-        std::ofstream resolved(out / "parameters.prm");
-        prm.print_parameters(resolved, ParameterHandler::PRM);
-      }
+      const std::filesystem::path out =
+        prepare_output_directory(run.output_directory,
+                                 "Run/Output directory",
+                                 prm);
       Log log(out / "log.txt");
 
       // The grain mesh: read, or generated and written beside the results.
