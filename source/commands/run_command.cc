@@ -11,6 +11,7 @@
 #include <grainczm/mesh/grain_mesh_reader.h>
 #include <grainczm/model/grain_model.h>
 #include <grainczm/output/snapshots.h>
+#include <grainczm/output/statistics_table.h>
 #include <grainczm/solvers/newton.h>
 
 #include <algorithm>
@@ -205,19 +206,26 @@ namespace grainczm
           << " interface segments, " << model.n_interface_points()
           << " interface points\n";
 
-      std::ofstream statistics(out / "statistics.csv");
-      statistics << "step,platen_displacement_m,axial_stress_Pa,axial_strain,"
-                    "lateral_strain,volumetric_strain,top_reaction_N_per_m,"
-                    "bottom_reaction_N_per_m,external_work_J_per_m,"
-                    "grain_energy_J_per_m,interface_work_J_per_m";
+      std::vector<std::string> columns = {"step",
+                                          "platen_displacement_m",
+                                          "axial_stress_Pa",
+                                          "axial_strain",
+                                          "lateral_strain",
+                                          "volumetric_strain",
+                                          "top_reaction_N_per_m",
+                                          "bottom_reaction_N_per_m",
+                                          "external_work_J_per_m",
+                                          "grain_energy_J_per_m",
+                                          "interface_work_J_per_m"};
       for (unsigned int s = 0; s < CohesiveLaw::n_crack_states; ++s)
         {
           std::string name =
             CohesiveLaw::to_string(static_cast<CohesiveLaw::CrackState>(s));
           std::replace(name.begin(), name.end(), ' ', '_');
-          statistics << ",points_" << name;
+          columns.push_back("points_" + name);
         }
-      statistics << ",newton_iterations\n" << std::setprecision(10);
+      columns.push_back("newton_iterations");
+      Output::StatisticsTable statistics(out, columns);
 
       dealii::Vector<double> u(model.n_dofs()), trial(model.n_dofs()),
         last_increment(model.n_dofs());
@@ -271,17 +279,23 @@ namespace grainczm
           previous_force = force;
           displacement += step_size;
 
-          const double axial   = displacement / model.height();
-          const double lateral = model.lateral_strain(u);
-          statistics << step << ',' << displacement << ','
-                     << force / model.width() << ',' << axial << ',' << lateral
-                     << ',' << axial - lateral << ',' << force << ','
-                     << model.bottom_reaction() << ',' << external_work << ','
-                     << model.grain_energy(u) << ',' << model.interface_work();
+          const double        axial   = displacement / model.height();
+          const double        lateral = model.lateral_strain(u);
+          std::vector<double> row     = {static_cast<double>(step),
+                                         displacement,
+                                         force / model.width(),
+                                         axial,
+                                         lateral,
+                                         axial - lateral,
+                                         force,
+                                         model.bottom_reaction(),
+                                         external_work,
+                                         model.grain_energy(u),
+                                         model.interface_work()};
           for (const unsigned int count : model.crack_state_counts())
-            statistics << ',' << count;
-          statistics << ',' << result.iterations << '\n';
-          statistics.flush(); // a long run never loses what it computed
+            row.push_back(count);
+          row.push_back(result.iterations);
+          statistics.add_row(row); // a long run never loses what it computed
           log << "step " << std::setw(4) << step << "  displacement "
               << std::setw(12) << displacement << " m  axial stress "
               << std::setw(12) << force / model.width() * 1e-6
