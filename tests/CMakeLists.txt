@@ -33,6 +33,20 @@ add_test(NAME cli.run_small
 set_tests_properties(cli.run_small PROPERTIES
   PASS_REGULAR_EXPRESSION "Done: 3 steps")
 
+# A user mesh: meshed by the gmsh executable, then run.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/output/test_two_blocks)
+add_test(NAME cli.two_blocks_mesh
+  COMMAND gmsh -2 -format msh41 ${CMAKE_SOURCE_DIR}/meshes/examples/two_blocks.geo
+          -o output/test_two_blocks/two_blocks.msh
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.two_blocks_mesh PROPERTIES FIXTURES_SETUP two_blocks)
+add_test(NAME cli.run_two_blocks
+  COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_two_blocks.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.run_two_blocks PROPERTIES
+  FIXTURES_REQUIRED two_blocks
+  PASS_REGULAR_EXPRESSION "10 interface segments.*Done: 2 steps")
+
 add_test(NAME cli.help COMMAND grainczm --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "law +drive")
 
@@ -63,5 +77,8 @@ grainczm_expect_error(mesh_grain_too_large "larger than half the specimen"
 
 grainczm_expect_error(run_zero_displacement "must not be 0"
   run ${CMAKE_SOURCE_DIR}/tests/cli/run_zero_displacement.prm)
+
+grainczm_expect_error(run_missing_mesh "Cannot read the mesh file"
+  run ${CMAKE_SOURCE_DIR}/tests/cli/run_missing_mesh.prm)
 
 add_test(NAME format COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_format.sh)
