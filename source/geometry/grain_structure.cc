@@ -992,7 +992,6 @@ namespace grainczm
             if (distinct.size() < 3)
               return false;
           }
-      const std::vector<unsigned int> removed = grain.vertices;
       for (unsigned int other = 0; other < grains_.size(); ++other)
         {
           if (other == g)
@@ -1006,7 +1005,6 @@ namespace grainczm
       vertices_[keep] = target;
       grains_.erase(grains_.begin() + g);
       arc_after.erase(arc_after.begin() + g);
-      (void)removed;
       return true;
     }
 

@@ -86,7 +86,6 @@ namespace grainczm
         }
 
       GrainMeshData      data;
-      const unsigned int n_cells = triangulation.n_active_cells();
 
       // Minerals: material id = physical surface tag, mapped by name.
       std::map<unsigned int, unsigned int> mineral_of_tag;
@@ -179,7 +178,6 @@ namespace grainczm
                   cell->active_cell_index(), f);
               }
         }
-      const unsigned int no_partner = static_cast<unsigned int>(-1);
       for (const auto &[where, faces] : faces_at)
         {
           const auto &first = cells[faces[0].first]->face(faces[0].second);
@@ -229,7 +227,6 @@ namespace grainczm
                                              cells[cb]->material_id());
           pair.length = fa->measure();
           data.interfaces.push_back(pair);
-          (void)no_partner;
         }
       data.interface_length = 0;
       for (const auto &pair : data.interfaces)
