@@ -85,7 +85,7 @@ namespace grainczm
             "corrupt, truncated or of an unsupported kind.");
         }
 
-      GrainMeshData      data;
+      GrainMeshData data;
 
       // Minerals: material id = physical surface tag, mapped by name.
       std::map<unsigned int, unsigned int> mineral_of_tag;
