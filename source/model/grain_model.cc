@@ -496,9 +496,16 @@ namespace grainczm
           for (unsigned int c = 0; c < dim; ++c)
             global_jump[c] = u[point.dofs_b[c]] - u[point.dofs_a[c]];
           const Tensor<1, dim> jump = point.rotation * global_jump;
-          const auto response = laws[point.law].evaluate(jump, point.committed);
-          point.trial         = response.history;
-          point.trial_jump    = jump;
+          // The tangent only when it is assembled: traction() is several
+          // times cheaper than evaluate() (line-search residuals).
+          CohesiveLaw::Response<dim> response;
+          if (with_tangent)
+            response = laws[point.law].evaluate(jump, point.committed);
+          else
+            response.traction =
+              laws[point.law].traction(jump, point.committed, response.history);
+          point.trial          = response.history;
+          point.trial_jump     = jump;
           point.trial_traction = response.traction;
           const Tensor<1, dim> force =
             point.weight * transpose(point.rotation) * response.traction;
