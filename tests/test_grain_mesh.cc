@@ -271,20 +271,14 @@ TEST(GrainMesh, EveryGrainBoundarySegmentPairedOnce)
   // The duplication survives reading: one vertex per node of the file.
   EXPECT_EQ(triangulation.n_vertices(), mesh.nodes.size());
   // The trap: the file-name reader goes through the gmsh API, which merges
-  // coincident nodes (Debian's deal.II 9.4.1). Documented, not used.
+  // coincident nodes (Debian's deal.II 9.4.1: 1,455 vertices of 1,851 here).
+  // grainczm never takes that path; this documents why.
   dealii::Triangulation<2> merged;
   dealii::GridIn<2>        grid_in;
   grid_in.attach_triangulation(merged);
-  try
-    {
-      grid_in.read_msh(path);
-      EXPECT_LT(merged.n_vertices(), mesh.nodes.size())
-        << "GridIn::read_msh(filename) no longer merges nodes";
-    }
-  catch (...)
-    {
-      // Reading by file name may also refuse the file: not a path we take.
-    }
+  grid_in.read_msh(path);
+  EXPECT_LT(merged.n_vertices(), mesh.nodes.size())
+    << "GridIn::read_msh(filename) no longer merges nodes: the trap is gone";
 }
 
 TEST(GrainMesh, TrianglesAsAnOption)

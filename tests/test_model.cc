@@ -315,12 +315,11 @@ TEST(Model, ContactPlatensCarryTheLoadAndFrictionRestrainsTheEnds)
                     rock(2.3e5 * 1e4),
                     Model::ModelParameters::PlatenCondition::contact);
   const double strain = 1e-5;
-  // The specimen carries the load through contact; mu = 0 set below.
+  // The specimen carries the load through contact, mu = 0.1.
   specimen.step_to(strain * specimen.model->height());
   const double stress =
     specimen.model->top_reaction() / specimen.model->width();
-  // Friction (default mu = 0.1) never engages in a homogeneous uniaxial
-  // state only if the ends expand freely: compare with the frictionless run.
+  // Compare with ends that expand freely (frictionless prescribed ends).
   Specimen reference(3, 4, 1e-3, rock(2.3e5 * 1e4));
   reference.step_to(strain * reference.model->height());
   const double free_stress =
