@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev           # fits of the lab measurements
   libhdf5-dev             # statistics output
   numdiff                 # tolerant comparison of outputs
+  openmpi-bin             # mpirun: runs on more than one process
   libgtest-dev            # unit tests
   clang-format            # scripts/check_format.sh
   python3 python3-matplotlib  # plots (scripts/plot_*.py)

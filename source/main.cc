@@ -68,7 +68,9 @@ main(int argc, char **argv)
     }
   catch (const grainczm::InputError &error)
     {
-      std::cerr << "grainczm: error: " << error.what() << std::endl;
+      // Every process meets the same bad input; one message is enough.
+      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+        std::cerr << "grainczm: error: " << error.what() << std::endl;
       return 1;
     }
   catch (const std::exception &error)

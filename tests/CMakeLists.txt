@@ -5,8 +5,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 foreach(name test_cohesive_law test_materials test_grain_mesh test_model test_output)
-  add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} grainczm_lib GTest::gtest_main ${GMSH_LIBRARY})
+  add_executable(${name} ${name}.cc gtest_mpi_main.cc)
+  target_link_libraries(${name} grainczm_lib GTest::gtest ${GMSH_LIBRARY})
   target_include_directories(${name} PRIVATE ${GMSH_INCLUDE_DIR})
   deal_ii_setup_target(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -82,3 +82,21 @@ grainczm_expect_error(run_missing_mesh "Cannot read the mesh file"
   run ${CMAKE_SOURCE_DIR}/tests/cli/run_missing_mesh.prm)
 
 add_test(NAME format COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_format.sh)
+
+# MPI: the same run on 1 and 2 processes gives the same statistics table
+# (reactions, energies, crack counts) to relative 1e-8; the iterative linear
+# solver (GMRES + AMG) gives the direct solver's to 1e-6.
+function(grainczm_compare_runs name tolerance prm_a out_a np_a prm_b out_b np_b)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/compare_runs.sh $<TARGET_FILE:grainczm>
+            ${tolerance} ${CMAKE_SOURCE_DIR}/tests/cli/${prm_a} ${out_a} ${np_a}
+            ${CMAKE_SOURCE_DIR}/tests/cli/${prm_b} ${out_b} ${np_b}
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(cli.${name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "statistics agree to relative ${tolerance}: 7 lines"
+    PROCESSORS 2 RESOURCE_LOCK ${out_a})
+endfunction()
+grainczm_compare_runs(mpi_same_statistics 1e-8
+  run_mpi.prm output/test_run_np1 1 run_mpi_np2.prm output/test_run_np2 2)
+grainczm_compare_runs(iterative_solver_same_statistics 1e-6
+  run_mpi.prm output/test_run_np1 1 run_mpi_iterative.prm output/test_run_iterative 2)

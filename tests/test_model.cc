@@ -127,13 +127,22 @@ namespace
           }
   }
 
+  Solvers::NewtonParameters
+  newton_parameters(const double tolerance, const unsigned int iterations)
+  {
+    Solvers::NewtonParameters parameters;
+    parameters.tolerance      = tolerance;
+    parameters.max_iterations = iterations;
+    return parameters;
+  }
+
   struct Specimen
   {
     dealii::Triangulation<2>              triangulation;
     Materials::MaterialLibrary            materials;
     Mesh::GrainMeshData                   data;
     std::unique_ptr<Model::GrainModel<2>> model;
-    dealii::Vector<double>                u;
+    Model::VectorType                     u;
 
     Specimen(const unsigned int                            nx,
              const unsigned int                            ny,
@@ -141,27 +150,31 @@ namespace
              const Materials::MaterialLibrary             &library,
              const Model::ModelParameters::PlatenCondition platens =
                Model::ModelParameters::PlatenCondition::frictionless,
-             const double friction = 0.1)
+             const double                                      friction = 0.1,
+             const Model::ModelParameters::InterfaceQuadrature quadrature =
+               Model::ModelParameters::InterfaceQuadrature::nodal)
         : materials(library)
     {
       square_grains(nx, ny, a, 2, triangulation);
       data = Mesh::analyse_grain_mesh(triangulation, materials, "test mesh");
       Model::ModelParameters parameters;
-      parameters.plane_stress     = false;
-      parameters.platen_condition = platens;
-      parameters.platen_friction  = friction;
+      parameters.plane_stress         = false;
+      parameters.platen_condition     = platens;
+      parameters.platen_friction      = friction;
+      parameters.interface_quadrature = quadrature;
       model = std::make_unique<Model::GrainModel<2>>(triangulation,
                                                      data,
                                                      materials,
                                                      parameters);
-      u.reinit(model->n_dofs());
+      u     = model->create_vector();
     }
 
     Solvers::NewtonResult
     step_to(const double shortening)
     {
       model->set_platen_shortening(shortening);
-      const auto result = Solvers::newton_step(*model, u, {1e-10, 30});
+      const auto result =
+        Solvers::newton_step(*model, u, newton_parameters(1e-10, 30));
       EXPECT_TRUE(result.converged)
         << "at shortening " << shortening << ", residuals "
         << ::testing::PrintToString(result.residuals);
@@ -237,7 +250,41 @@ TEST(Model, NewtonConvergesQuadratically)
                         << ", " << r[last];
 }
 
-TEST(Model, PullingTwoBlocksApartCostsTheLawsWork)
+TEST(Model, GaussInterfaceQuadratureGivesTheSameSeriesCompliance)
+{
+  // A uniform jump is integrated exactly by both rules.
+  const double k_n = 2.3e14, a = 1e-3;
+  Specimen     specimen(3,
+                    5,
+                    a,
+                    rock(k_n * 1e-9),
+                    Model::ModelParameters::PlatenCondition::frictionless,
+                    0.,
+                    Model::ModelParameters::InterfaceQuadrature::gauss);
+  const double strain = 1e-5;
+  specimen.step_to(strain * specimen.model->height());
+  const double stress =
+    specimen.model->top_reaction() / specimen.model->width();
+  const double expected = 1. / (1. / E_plane + 4. / 5. / (k_n * a));
+  std::cout << "Gauss: E_eff = " << stress / strain << ", series formula "
+            << expected << std::endl;
+  EXPECT_NEAR(stress / strain, expected, 0.005 * expected);
+  // Two Gauss points per segment, inside it.
+  EXPECT_EQ(specimen.model->n_interface_points(),
+            2 * specimen.data.interfaces.size());
+}
+
+class PullingTwoBlocksApart : public ::testing::TestWithParam<
+                                Model::ModelParameters::InterfaceQuadrature>
+{};
+
+INSTANTIATE_TEST_SUITE_P(
+  Quadrature,
+  PullingTwoBlocksApart,
+  ::testing::Values(Model::ModelParameters::InterfaceQuadrature::nodal,
+                    Model::ModelParameters::InterfaceQuadrature::gauss));
+
+TEST_P(PullingTwoBlocksApart, CostsTheLawsWork)
 {
   // Two 1 mm blocks, one interface, f_t = 10 MPa; far from snap-back
   // (characteristic length E G / f_t^2 = 10 mm > 2 mm).
@@ -246,7 +293,9 @@ TEST(Model, PullingTwoBlocksApartCostsTheLawsWork)
                     2,
                     1e-3,
                     rock(k_n * 1e-9, f_t * 1e-6),
-                    Model::ModelParameters::PlatenCondition::bonded);
+                    Model::ModelParameters::PlatenCondition::bonded,
+                    0.1,
+                    GetParam());
   const auto   properties = specimen.materials.interface_properties(1);
   const double u_res =
     properties.peak_opening() + properties.mode_I_softening_length();
@@ -292,10 +341,11 @@ TEST(Model, ConfinementGivesTheBiaxialStressState)
   Model::ModelParameters parameters{
     false, Model::ModelParameters::PlatenCondition::frictionless};
   parameters.confining_stress = 10e6;
-  Model::GrainModel<2>   model(triangulation, data, materials, parameters);
-  dealii::Vector<double> u(model.n_dofs());
+  Model::GrainModel<2> model(triangulation, data, materials, parameters);
+  Model::VectorType    u = model.create_vector();
   model.set_platen_shortening(0.);
-  ASSERT_TRUE(Solvers::newton_step(model, u, {1e-10, 30}).converged);
+  ASSERT_TRUE(
+    Solvers::newton_step(model, u, newton_parameters(1e-10, 30)).converged);
   const double sigma_3 = 10e6;
   const double p_modulus =
     E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)); // lambda + 2 mu
@@ -376,13 +426,14 @@ TEST(Model, ElasticBrazilianDiscCentreStress)
   Model::ModelParameters parameters{
     false, Model::ModelParameters::PlatenCondition::contact};
   parameters.platen_friction = 0.1;
-  Model::GrainModel<2>   model(triangulation, data, materials, parameters);
-  dealii::Vector<double> u(model.n_dofs());
-  const double           total = 5e-6; // platen approach
+  Model::GrainModel<2> model(triangulation, data, materials, parameters);
+  Model::VectorType    u     = model.create_vector();
+  const double         total = 5e-6; // platen approach
   for (unsigned int step = 1; step <= 4; ++step)
     {
       model.set_platen_shortening(total * step / 4);
-      ASSERT_TRUE(Solvers::newton_step(model, u, {1e-9, 40}).converged)
+      ASSERT_TRUE(
+        Solvers::newton_step(model, u, newton_parameters(1e-9, 40)).converged)
         << "step " << step;
       model.commit();
     }

@@ -2,6 +2,7 @@
 #include <deal.II/numerics/data_out.h>
 
 #include <grainczm/base/exceptions.h>
+#include <grainczm/base/mpi_tools.h>
 #include <grainczm/base/output_directory.h>
 #include <grainczm/base/parameter_file.h>
 #include <grainczm/commands/commands.h>
@@ -10,6 +11,7 @@
 #include <grainczm/mesh/grain_mesh.h>
 #include <grainczm/mesh/grain_mesh_reader.h>
 #include <grainczm/model/grain_model.h>
+#include <grainczm/model/partition.h>
 #include <grainczm/output/snapshots.h>
 #include <grainczm/output/statistics_table.h>
 #include <grainczm/solvers/newton.h>
@@ -20,6 +22,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 namespace grainczm
 {
@@ -110,29 +114,39 @@ namespace grainczm
         RunParameters::declare_parameters(prm);
       }
 
-      /// Writes to the console and to log.txt.
+      /// Writes to the console and to log.txt, on process 0 only.
       class Log
       {
       public:
-        explicit Log(const std::filesystem::path &file)
-            : file(file)
-        {}
+        Log(const std::filesystem::path &file, const bool active)
+            : active(active)
+        {
+          if (active)
+            this->file.open(file);
+        }
         template <typename T>
         Log &
         operator<<(const T &value)
         {
-          std::cout << value;
-          file << value;
+          if (active)
+            {
+              std::cout << value;
+              file << value;
+            }
           return *this;
         }
         void
         flush()
         {
-          std::cout.flush();
-          file.flush();
+          if (active)
+            {
+              std::cout.flush();
+              file.flush();
+            }
         }
 
       private:
+        bool          active;
         std::ofstream file;
       };
     } // namespace
@@ -161,13 +175,18 @@ namespace grainczm
       RunParameters run;
       run.parse_parameters(prm);
 
-      const std::filesystem::path out =
+      const MPI_Comm              communicator = MPI_COMM_WORLD;
+      const bool                  root         = is_root(communicator);
+      const std::filesystem::path out(run.output_directory);
+      on_root(communicator, [&]() {
         prepare_output_directory(run.output_directory,
                                  "Run/Output directory",
                                  prm);
-      Log log(out / "log.txt");
+      });
+      Log log(out / "log.txt", root);
 
-      // The grain mesh: read, or generated and written beside the results.
+      // The grain mesh: read, or generated (on process 0) and written
+      // beside the results.
       std::string mesh_file = run.mesh_file;
       if (mesh_file.empty())
         {
@@ -183,28 +202,34 @@ namespace grainczm
             throw InputError(
               "Specimen/Shape = disc needs Model/Platen condition = contact: "
               "a disc has no flat ends to prescribe displacements on.");
-          const Geometry::GrainStructure structure(specimen,
-                                                   tessellation,
-                                                   materials);
-          const Mesh::GrainMesh          mesh =
-            Mesh::mesh_grain_structure(structure, mesh_parameters);
           mesh_file = (out / "specimen.msh").string();
-          std::ofstream msh(mesh_file);
-          mesh.write_msh(msh, materials);
-          log << "Generated " << structure.grains().size() << " grains -> "
-              << mesh_file << "\n";
+          on_root(communicator, [&]() {
+            const Geometry::GrainStructure structure(specimen,
+                                                     tessellation,
+                                                     materials);
+            const Mesh::GrainMesh          mesh =
+              Mesh::mesh_grain_structure(structure, mesh_parameters);
+            std::ofstream msh(mesh_file);
+            mesh.write_msh(msh, materials);
+            log << "Generated " << structure.grains().size() << " grains -> "
+                << mesh_file << "\n";
+          });
         }
-      dealii::Triangulation<2>  triangulation;
+      // Every process holds the whole mesh and owns a slab of it.
+      const auto triangulation =
+        Model::make_slab_partitioned_triangulation<2>(communicator);
       const Mesh::GrainMeshData data =
-        Mesh::read_grain_mesh(mesh_file, materials, triangulation);
-      Model::GrainModel<2> model(triangulation,
+        Mesh::read_grain_mesh(mesh_file, materials, *triangulation);
+      Model::GrainModel<2> model(*triangulation,
                                  data,
                                  materials,
                                  model_parameters);
-      log << "Model: " << triangulation.n_active_cells() << " cells, "
+      log << "Model: " << triangulation->n_active_cells() << " cells, "
           << model.n_dofs() << " DoFs, " << data.interfaces.size()
           << " interface segments, " << model.n_interface_points()
-          << " interface points\n";
+          << " interface points, "
+          << dealii::Utilities::MPI::n_mpi_processes(communicator)
+          << " MPI process(es)\n";
 
       std::vector<std::string> columns = {"step",
                                           "platen_displacement_m",
@@ -225,16 +250,24 @@ namespace grainczm
           columns.push_back("points_" + name);
         }
       columns.push_back("newton_iterations");
-      Output::StatisticsTable statistics(out, columns);
+      std::optional<Output::StatisticsTable> statistics;
+      on_root(communicator, [&]() { statistics.emplace(out, columns); });
 
-      dealii::Vector<double> u(model.n_dofs()), trial(model.n_dofs()),
-        last_increment(model.n_dofs());
-      double            last_step_size = 0.;
-      double            displacement = 0, external_work = 0, previous_force = 0;
-      const double      increment = run.final_shortening / run.n_steps;
-      unsigned int      step      = 0;
-      dealii::Timer     timer;
-      Output::Snapshots snapshots(out);
+      Solvers::Newton<2> solver(model, newton);
+      Model::VectorType  u = model.create_vector(), trial = u,
+                        last_increment = u;
+      double        last_step_size     = 0.;
+      double        displacement = 0, external_work = 0, previous_force = 0;
+      const double  increment = run.final_shortening / run.n_steps;
+      unsigned int  step      = 0;
+      dealii::Timer timer;
+      // Where the time goes, summed over the run (printed at its end).
+      std::ostringstream  timing;
+      dealii::TimerOutput timers(communicator,
+                                 timing,
+                                 dealii::TimerOutput::never,
+                                 dealii::TimerOutput::wall_times);
+      Output::Snapshots   snapshots(out);
       while (std::abs(displacement) <
              std::abs(run.final_shortening) * (1 - 1e-12))
         {
@@ -251,8 +284,10 @@ namespace grainczm
               trial = u;
               if (last_step_size != 0.)
                 trial.add(step_size / last_step_size, last_increment);
+              else if (step == 0)
+                model.homogeneous_compression(step_size, trial);
               model.set_platen_shortening(displacement + step_size);
-              result = Solvers::newton_step(model, trial, newton);
+              result = solver.solve_step(model, trial, &timers);
               if (result.converged)
                 break;
               log << "step " << step + 1 << ": Newton did not converge in "
@@ -295,20 +330,27 @@ namespace grainczm
           for (const unsigned int count : model.crack_state_counts())
             row.push_back(count);
           row.push_back(result.iterations);
-          statistics.add_row(row); // a long run never loses what it computed
+          if (root) // a long run never loses what it computed
+            statistics->add_row(row);
           log << "step " << std::setw(4) << step << "  displacement "
               << std::setw(12) << displacement << " m  axial stress "
               << std::setw(12) << force / model.width() * 1e-6
-              << " MPa  Newton " << result.iterations << "\n";
+              << " MPa  Newton " << result.iterations;
+          if (newton.linear.type ==
+              Solvers::LinearSolverParameters::Type::iterative)
+            log << " (GMRES " << result.linear_iterations << ")";
+          log << "\n";
           log.flush();
           if (run.output_every > 0 && step % run.output_every == 0)
-            snapshots.write(step, displacement, model, data, u, triangulation);
+            snapshots.write(step, displacement, model, data, u, *triangulation);
         }
       log << "Done: " << step << " steps in " << timer.wall_time()
           << " s; results in " << out.string() << "\n";
+      timers.print_wall_time_statistics(communicator);
+      log << timing.str();
 
       if (run.output_every == 0 || step % run.output_every != 0)
-        snapshots.write(step, displacement, model, data, u, triangulation);
+        snapshots.write(step, displacement, model, data, u, *triangulation);
     }
   } // namespace Commands
 } // namespace grainczm

@@ -1,5 +1,6 @@
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/tria_base.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
@@ -7,6 +8,7 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <grainczm/base/exceptions.h>
@@ -14,9 +16,14 @@
 #include <grainczm/materials/material_library.h>
 #include <grainczm/model/grain_model.h>
 
+#include <Epetra_CrsMatrix.h>
+#include <Epetra_Map.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
+#include <type_traits>
 
 namespace grainczm
 {
@@ -57,6 +64,13 @@ namespace grainczm
                         "sigma_3 of the biaxial test, in MPa: a pressure on "
                         "the left and right sides, applied from the first "
                         "step on.");
+      prm.declare_entry("Interface quadrature",
+                        "nodal",
+                        Patterns::Selection("nodal|gauss"),
+                        "Integration of the interface elements: nodal "
+                        "(Gauss-Lobatto, one spring per node pair; no "
+                        "spurious traction oscillations, the default) or "
+                        "gauss (two Gauss points per segment).");
       prm.leave_subsection();
     }
 
@@ -75,9 +89,28 @@ namespace grainczm
       if (platen_condition == PlatenCondition::contact &&
           !(contact_stiffness_factor > 0))
         throw InputError("Model/Contact stiffness factor must be > 0.");
-      confining_stress = prm.get_double("Confining stress (MPa)") * 1e6;
+      confining_stress     = prm.get_double("Confining stress (MPa)") * 1e6;
+      interface_quadrature = prm.get("Interface quadrature") == "gauss" ?
+                               InterfaceQuadrature::gauss :
+                               InterfaceQuadrature::nodal;
       prm.leave_subsection();
     }
+
+    namespace
+    {
+      /// The communicator of a parallel triangulation, MPI_COMM_SELF for a
+      /// serial one (every process then holds the whole problem).
+      template <int dim>
+      MPI_Comm
+      communicator_of(const Triangulation<dim> &triangulation)
+      {
+        if (const auto *parallel =
+              dynamic_cast<const parallel::TriangulationBase<dim> *>(
+                &triangulation))
+          return parallel->get_communicator();
+        return MPI_COMM_SELF;
+      }
+    } // namespace
 
     template <int dim>
     GrainModel<dim>::GrainModel(const Triangulation<dim>         &triangulation,
@@ -88,6 +121,7 @@ namespace grainczm
         , mesh_data(mesh_data)
         , materials(materials)
         , parameters(parameters)
+        , communicator(communicator_of(triangulation))
         , fe(FE_Q<dim>(1), dim)
         , dof_handler(triangulation)
         , committed_interface_work(0.)
@@ -109,15 +143,25 @@ namespace grainczm
         laws.emplace_back(materials.interface_properties(id));
       setup_dofs();
       setup_interface_points();
+      setup_sparsity();
       assemble_grain_stiffness();
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::sum(const double local) const
+    {
+      return Utilities::MPI::sum(local, communicator);
     }
 
     template <int dim>
     void
     GrainModel<dim>::setup_dofs()
     {
+      // On a parallel::shared::Triangulation deal.II numbers the DoFs so
+      // that each process owns a contiguous range.
       dof_handler.distribute_dofs(fe);
-
+      owned_dofs = dof_handler.locally_owned_dofs();
       // The specimen's extent and the DoFs on its outer sides.
       bottom_y = left_x = 1e300;
       top_y = right_x = -1e300;
@@ -193,8 +237,11 @@ namespace grainczm
                         (id == Geometry::BoundaryPart::rim && node.y0 > middle);
                     }
                 }
-          for (const auto &entry : nodes)
-            contact_nodes.push_back(entry.second);
+          for (auto &entry : nodes)
+            {
+              entry.second.owned = owned_dofs.is_element(entry.second.dof_y);
+              contact_nodes.push_back(entry.second);
+            }
           double stiffest = 0;
           for (unsigned int id = 1; id <= materials.n_interface_types(); ++id)
             stiffest =
@@ -223,46 +270,10 @@ namespace grainczm
           "ids 1 and 3, meshes/README.md).");
 
       set_platen_shortening(0.);
-      homogeneous.clear();
-      homogeneous.copy_from(boundary_values);
-      for (const auto &line : homogeneous.get_lines())
-        homogeneous.set_inhomogeneity(line.index, 0.);
-      homogeneous.close();
-
-      DynamicSparsityPattern dsp(dof_handler.n_dofs());
-      // The full pattern: K_grains u must see the constrained DoFs too (the
-      // constrained rows are replaced by identities after assembly).
-      DoFTools::make_sparsity_pattern(dof_handler, dsp);
-      // Interface points couple the node copies of the two grains.
-      std::vector<types::global_dof_index> local(2 * dim);
-      std::vector<typename DoFHandler<dim>::active_cell_iterator> cells;
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        cells.push_back(cell);
-      for (const auto &pair : mesh_data.interfaces)
-        for (unsigned int v = 0; v < 2; ++v)
-          {
-            for (unsigned int c = 0; c < dim; ++c)
-              {
-                local[c] =
-                  cells[pair.cell_a]->face(pair.face_a)->vertex_dof_index(v, c);
-                local[dim + c] =
-                  cells[pair.cell_b]
-                    ->face(pair.face_b)
-                    ->vertex_dof_index(pair.matching_vertex[v], c);
-              }
-            for (const auto i : local)
-              for (const auto j : local)
-                dsp.add(i, j);
-          }
-      sparsity.copy_from(dsp);
-      grain_stiffness.reinit(sparsity);
-      system_matrix.reinit(sparsity);
-      rhs.reinit(dof_handler.n_dofs());
-      internal_force.reinit(dof_handler.n_dofs());
 
       // Confinement: sigma_3 on the left and right sides, lumped to the
       // nodes of each face (half its length each), against the outer normal.
-      external_force.reinit(dof_handler.n_dofs());
+      external_force.reinit(owned_dofs, communicator);
       if (parameters.confining_stress > 0)
         {
           unsigned int n_sides = 0;
@@ -279,15 +290,20 @@ namespace grainczm
                   const double sign =
                     id == Geometry::BoundaryPart::left ? 1. : -1.;
                   for (const unsigned int v : cell->face(f)->vertex_indices())
-                    external_force[cell->face(f)->vertex_dof_index(v, 0)] +=
-                      sign * parameters.confining_stress * 0.5 *
-                      cell->face(f)->measure();
+                    {
+                      const auto dof = cell->face(f)->vertex_dof_index(v, 0);
+                      if (owned_dofs.is_element(dof))
+                        external_force(dof) += sign *
+                                               parameters.confining_stress *
+                                               0.5 * cell->face(f)->measure();
+                    }
                 }
           if (n_sides == 0)
             throw InputError(
               "Model/Confining stress (MPa) > 0, but the mesh has no "
               "'left' or 'right' boundary curve to apply it to.");
         }
+      external_force.compress(VectorOperation::add);
     }
 
     template <int dim>
@@ -297,6 +313,8 @@ namespace grainczm
       std::vector<typename DoFHandler<dim>::active_cell_iterator> cells;
       for (const auto &cell : dof_handler.active_cell_iterators())
         cells.push_back(cell);
+      const bool gauss = parameters.interface_quadrature ==
+                         ModelParameters::InterfaceQuadrature::gauss;
       for (const auto &pair : mesh_data.interfaces)
         {
           const auto cell_a = cells[pair.cell_a], cell_b = cells[pair.cell_b];
@@ -314,24 +332,106 @@ namespace grainczm
             rotation[0][c] = normal[c];
           rotation[1][0] = -normal[1];
           rotation[1][1] = normal[0];
-          // Nodal (Gauss-Lobatto) integration: each node pair is a spring
-          // carrying half of the segment (numerics notes section 2).
+          std::array<std::array<types::global_dof_index, dim>, 2> dofs_a,
+            dofs_b;
           for (unsigned int v = 0; v < 2; ++v)
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                dofs_a[v][c] = face_a->vertex_dof_index(v, c);
+                dofs_b[v][c] =
+                  face_b->vertex_dof_index(pair.matching_vertex[v], c);
+              }
+          // Nodal (Gauss-Lobatto) integration: each node pair is a spring
+          // carrying half of the segment (numerics notes section 2). Gauss:
+          // the points at xi = (1 -+ 1/sqrt 3)/2 interpolate both pairs.
+          for (unsigned int q = 0; q < 2; ++q)
             {
               InterfacePoint<dim> point;
-              for (unsigned int c = 0; c < dim; ++c)
-                {
-                  point.dofs_a[c] = face_a->vertex_dof_index(v, c);
-                  point.dofs_b[c] =
-                    face_b->vertex_dof_index(pair.matching_vertex[v], c);
-                }
               point.rotation = rotation;
               point.weight   = 0.5 * pair.length;
-              point.position = face_a->vertex(v);
               point.law      = pair.interface_type - 1;
+              if (gauss)
+                {
+                  const double xi =
+                    0.5 * (1. + (q == 0 ? -1. : 1.) / std::sqrt(3.));
+                  point.n_pairs  = 2;
+                  point.dofs_a   = dofs_a;
+                  point.dofs_b   = dofs_b;
+                  point.shape    = {{1. - xi, xi}};
+                  point.position = face_a->vertex(0) +
+                                   xi * (face_a->vertex(1) - face_a->vertex(0));
+                }
+              else
+                {
+                  point.n_pairs   = 1;
+                  point.dofs_a[0] = dofs_a[q];
+                  point.dofs_b[0] = dofs_b[q];
+                  point.shape     = {{1., 0.}};
+                  point.position  = face_a->vertex(q);
+                }
+              point.owned = owned_dofs.is_element(point.dofs_a[0][0]);
               points.push_back(point);
             }
         }
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::setup_sparsity()
+    {
+      // Read: the DoFs of this process's cells, and every DoF of the
+      // interface points it evaluates (the partner grain may be far away in
+      // the partition).
+      DoFTools::extract_locally_relevant_dofs(dof_handler, ghost_dofs);
+      std::vector<types::global_dof_index> extra;
+      for (const auto &point : points)
+        if (point.owned)
+          for (unsigned int k = 0; k < point.n_pairs; ++k)
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                extra.push_back(point.dofs_a[k][c]);
+                extra.push_back(point.dofs_b[k][c]);
+              }
+      std::sort(extra.begin(), extra.end());
+      extra.erase(std::unique(extra.begin(), extra.end()), extra.end());
+      ghost_dofs.add_indices(extra.begin(), extra.end());
+      ghost_dofs.compress();
+
+      DynamicSparsityPattern dsp(ghost_dofs);
+      // The full pattern: K_grains u must see the prescribed DoFs too (the
+      // prescribed rows are replaced by identities after assembly).
+      DoFTools::make_sparsity_pattern(dof_handler, dsp);
+      std::vector<types::global_dof_index> local;
+      for (const auto &point : points)
+        if (point.owned)
+          {
+            local.clear();
+            for (unsigned int k = 0; k < point.n_pairs; ++k)
+              for (unsigned int c = 0; c < dim; ++c)
+                {
+                  local.push_back(point.dofs_a[k][c]);
+                  local.push_back(point.dofs_b[k][c]);
+                }
+            for (const auto i : local)
+              for (const auto j : local)
+                dsp.add(i, j);
+          }
+      SparsityTools::distribute_sparsity_pattern(dsp,
+                                                 owned_dofs,
+                                                 communicator,
+                                                 ghost_dofs);
+      grain_stiffness.reinit(owned_dofs, owned_dofs, dsp, communicator);
+      system_matrix.reinit(owned_dofs, owned_dofs, dsp, communicator);
+      // One Epetra map for every owned vector: assignments between vectors
+      // then see the same map at once instead of comparing it entry by
+      // entry (and communicating) every time.
+      rhs.reinit(external_force);
+      internal_force.reinit(external_force);
+      point_forces.reinit(owned_dofs, ghost_dofs, communicator, true);
+      u_ghost.reinit(owned_dofs, ghost_dofs, communicator);
+      ghost_importer =
+        std::make_unique<Epetra_Import>(u_ghost.trilinos_vector().Map(),
+                                        rhs.trilinos_vector().Map());
     }
 
     template <int dim>
@@ -360,29 +460,38 @@ namespace grainczm
       std::vector<types::global_dof_index> dofs(n);
       const FEValuesExtractors::Vector     displacement(0);
       for (const auto &cell : dof_handler.active_cell_iterators())
-        {
-          const auto [lambda, mu] = lame_parameters(cell->material_id());
-          fe_values.reinit(cell);
-          cell_matrix = 0;
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            for (unsigned int i = 0; i < n; ++i)
-              {
-                const auto eps_i =
-                  fe_values[displacement].symmetric_gradient(i, q);
-                const auto div_i = trace(eps_i);
-                for (unsigned int j = 0; j < n; ++j)
-                  {
-                    const auto eps_j =
-                      fe_values[displacement].symmetric_gradient(j, q);
-                    cell_matrix(i, j) +=
-                      (lambda * div_i * trace(eps_j) +
-                       2 * mu * scalar_product(eps_i, eps_j)) *
-                      fe_values.JxW(q);
-                  }
-              }
-          cell->get_dof_indices(dofs);
-          grain_stiffness.add(dofs, cell_matrix);
-        }
+        if (cell->is_locally_owned())
+          {
+            const auto [lambda, mu] = lame_parameters(cell->material_id());
+            fe_values.reinit(cell);
+            cell_matrix = 0;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const auto eps_i =
+                    fe_values[displacement].symmetric_gradient(i, q);
+                  const auto div_i = trace(eps_i);
+                  for (unsigned int j = 0; j < n; ++j)
+                    {
+                      const auto eps_j =
+                        fe_values[displacement].symmetric_gradient(j, q);
+                      cell_matrix(i, j) +=
+                        (lambda * div_i * trace(eps_j) +
+                         2 * mu * scalar_product(eps_i, eps_j)) *
+                        fe_values.JxW(q);
+                    }
+                }
+            cell->get_dof_indices(dofs);
+            grain_stiffness.add(dofs, cell_matrix);
+          }
+      grain_stiffness.compress(VectorOperation::add);
+
+      // The prescribed rows get this diagonal: of the size of the others,
+      // so that an iterative solver sees no artificial scale.
+      double trace_sum = 0;
+      for (const auto i : owned_dofs)
+        trace_sum += grain_stiffness.diag_element(i);
+      prescribed_diagonal = sum(trace_sum) / dof_handler.n_dofs();
     }
 
     template <int dim>
@@ -390,6 +499,34 @@ namespace grainczm
     GrainModel<dim>::n_dofs() const
     {
       return dof_handler.n_dofs();
+    }
+
+    template <int dim>
+    MPI_Comm
+    GrainModel<dim>::get_communicator() const
+    {
+      return communicator;
+    }
+
+    template <int dim>
+    VectorType
+    GrainModel<dim>::create_vector() const
+    {
+      VectorType vector(external_force); // shares the map, see setup_sparsity
+      vector = 0.;
+      return vector;
+    }
+
+    template <int dim>
+    const VectorType &
+    GrainModel<dim>::ghosted(const VectorType &u) const
+    {
+      // Imports the ghost entries with the importer built once.
+      const int error = u_ghost.trilinos_vector().Import(u.trilinos_vector(),
+                                                         *ghost_importer,
+                                                         Insert);
+      AssertThrow(error == 0, ExcTrilinosError(error));
+      return u_ghost;
     }
 
     template <int dim>
@@ -410,8 +547,21 @@ namespace grainczm
     void
     GrainModel<dim>::set_platen_shortening(const double shortening)
     {
-      boundary_values.clear();
       current_shortening = shortening;
+      prescribed.clear();
+      is_prescribed.assign(dof_handler.n_dofs(), false);
+      const auto prescribe = [&](const types::global_dof_index dof,
+                                 const double                  value) {
+        if (!is_prescribed[dof])
+          prescribed.emplace_back(dof, value);
+        is_prescribed[dof] = true;
+      };
+      // Which node holds the specimen in x is chosen by position, never by
+      // DoF number: the choice is then the same on any number of processes.
+      const auto lowest_then_leftmost = [](const Point<dim> &a,
+                                           const Point<dim> &b) {
+        return a[1] < b[1] || (a[1] == b[1] && a[0] < b[0]);
+      };
       if (parameters.platen_condition ==
           ModelParameters::PlatenCondition::contact)
         {
@@ -419,30 +569,25 @@ namespace grainczm
           // node is held in x so that the specimen cannot slide away.
           if (parameters.platen_friction == 0.)
             {
-              const auto lowest = std::min_element(contact_nodes.begin(),
-                                                   contact_nodes.end(),
-                                                   [](const ContactNode &a,
-                                                      const ContactNode &b) {
-                                                     return a.y0 < b.y0;
-                                                   });
-              boundary_values.add_line(lowest->dof_x);
+              const auto lowest = std::min_element(
+                contact_nodes.begin(),
+                contact_nodes.end(),
+                [&](const ContactNode &a, const ContactNode &b) {
+                  return lowest_then_leftmost(Point<dim>(a.x0, a.y0),
+                                              Point<dim>(b.x0, b.y0));
+                });
+              prescribe(lowest->dof_x, 0.);
             }
-          boundary_values.close();
           return;
         }
       const bool bonded =
         parameters.platen_condition == ModelParameters::PlatenCondition::bonded;
       for (const auto dof : bottom_y_dofs)
-        {
-          boundary_values.add_line(dof);
-        }
+        prescribe(dof, 0.);
       for (const auto dof : top_y_dofs)
-        {
-          boundary_values.add_line(dof);
-          boundary_values.set_inhomogeneity(dof, -shortening);
-        }
+        prescribe(dof, -shortening);
       // x: bonded ends, or a single node so that the specimen cannot slide.
-      std::vector<types::global_dof_index> x_dofs;
+      std::vector<std::pair<Point<dim>, types::global_dof_index>> x_dofs;
       for (const auto &cell : dof_handler.active_cell_iterators())
         for (const unsigned int f : cell->face_indices())
           if (cell->face(f)->at_boundary())
@@ -452,49 +597,85 @@ namespace grainczm
               if (id == Geometry::BoundaryPart::bottom ||
                   (bonded && id == Geometry::BoundaryPart::top))
                 for (const unsigned int v : cell->face(f)->vertex_indices())
-                  x_dofs.push_back(cell->face(f)->vertex_dof_index(v, 0));
+                  x_dofs.emplace_back(cell->face(f)->vertex(v),
+                                      cell->face(f)->vertex_dof_index(v, 0));
             }
-      std::sort(x_dofs.begin(), x_dofs.end());
-      x_dofs.erase(std::unique(x_dofs.begin(), x_dofs.end()), x_dofs.end());
-      if (!bonded)
-        x_dofs.resize(1);
-      for (const auto dof : x_dofs)
-        if (!boundary_values.is_constrained(dof))
-          boundary_values.add_line(dof);
-      boundary_values.close();
+      if (!bonded && !x_dofs.empty())
+        x_dofs = {*std::min_element(
+          x_dofs.begin(), x_dofs.end(), [&](const auto &a, const auto &b) {
+            return lowest_then_leftmost(a.first, b.first);
+          })};
+      for (const auto &entry : x_dofs)
+        prescribe(entry.second, 0.);
     }
 
     template <int dim>
     void
-    GrainModel<dim>::apply_boundary_values(Vector<double> &u) const
+    GrainModel<dim>::homogeneous_compression(const double shortening,
+                                             VectorType  &u) const
     {
-      boundary_values.distribute(u);
+      // Axial only: a lateral expansion would start every platen node
+      // sliding against its committed friction anchor.
+      const double strain = shortening / specimen_height;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int v : cell->vertex_indices())
+            // (only the DoFs this process owns are set)
+            {
+              const auto y = cell->vertex_dof_index(v, 1);
+              if (owned_dofs.is_element(y))
+                u(y) = -strain * (cell->vertex(v)[1] - bottom_y);
+            }
+      u.compress(VectorOperation::insert);
     }
 
     template <int dim>
     void
-    GrainModel<dim>::distribute_correction(Vector<double> &du) const
+    GrainModel<dim>::apply_boundary_values(VectorType &u) const
     {
-      homogeneous.distribute(du);
+      for (const auto &[dof, value] : prescribed)
+        if (owned_dofs.is_element(dof))
+          u(dof) = value;
+      u.compress(VectorOperation::insert);
     }
 
     template <int dim>
     void
-    GrainModel<dim>::assemble(const Vector<double> &u, const bool with_tangent)
+    GrainModel<dim>::distribute_correction(VectorType &du) const
     {
+      for (const auto &entry : prescribed)
+        if (owned_dofs.is_element(entry.first))
+          du(entry.first) = 0.;
+      du.compress(VectorOperation::insert);
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::assemble(const VectorType &u, const bool with_tangent)
+    {
+      const VectorType &v = ghosted(u);
       // Grains: linear, K_grains u.
       grain_stiffness.vmult(internal_force, u);
       if (with_tangent)
         system_matrix.copy_from(grain_stiffness);
+      point_forces = 0.;
 
-      // Interfaces: the law at every nodal point, jump in the local frame.
-      FullMatrix<double>                   point_matrix(2 * dim, 2 * dim);
-      std::vector<types::global_dof_index> local(2 * dim);
+      // Interfaces: the law at every point this process evaluates, the jump
+      // in the local frame.
+      constexpr unsigned int max_dofs =
+        2 * dim * InterfacePoint<dim>::max_pairs;
+      FullMatrix<double>                   point_matrix;
+      std::vector<types::global_dof_index> local;
+      std::vector<double>                  local_force;
       for (auto &point : points)
         {
+          if (!point.owned)
+            continue;
           Tensor<1, dim> global_jump;
-          for (unsigned int c = 0; c < dim; ++c)
-            global_jump[c] = u[point.dofs_b[c]] - u[point.dofs_a[c]];
+          for (unsigned int k = 0; k < point.n_pairs; ++k)
+            for (unsigned int c = 0; c < dim; ++c)
+              global_jump[c] += point.shape[k] *
+                                (v[point.dofs_b[k][c]] - v[point.dofs_a[k][c]]);
           const Tensor<1, dim> jump = point.rotation * global_jump;
           // The tangent only when it is assembled: traction() is several
           // times cheaper than evaluate() (line-search residuals).
@@ -509,31 +690,34 @@ namespace grainczm
           point.trial_traction = response.traction;
           const Tensor<1, dim> force =
             point.weight * transpose(point.rotation) * response.traction;
-          for (unsigned int c = 0; c < dim; ++c)
-            {
-              internal_force[point.dofs_a[c]] -= force[c];
-              internal_force[point.dofs_b[c]] += force[c];
-            }
+          // Local DoF order: for each pair k, dim DoFs of a then dim of b;
+          // sign -1 on a, +1 on b (the jump is b - a).
+          const unsigned int n = 2 * dim * point.n_pairs;
+          local.resize(n);
+          local_force.resize(n);
+          std::array<double, max_dofs> factor{};
+          for (unsigned int k = 0; k < point.n_pairs; ++k)
+            for (unsigned int side = 0; side < 2; ++side)
+              for (unsigned int c = 0; c < dim; ++c)
+                {
+                  const unsigned int i = (2 * k + side) * dim + c;
+                  local[i] =
+                    side == 0 ? point.dofs_a[k][c] : point.dofs_b[k][c];
+                  factor[i]      = (side == 0 ? -1. : 1.) * point.shape[k];
+                  local_force[i] = factor[i] * force[c];
+                }
+          point_forces.add(local, local_force);
           if (with_tangent)
             {
               const Tensor<2, dim> k = point.weight *
                                        transpose(point.rotation) *
                                        response.tangent * point.rotation;
-              for (unsigned int i = 0; i < dim; ++i)
-                {
-                  local[i]       = point.dofs_a[i];
-                  local[dim + i] = point.dofs_b[i];
-                  for (unsigned int j = 0; j < dim; ++j)
-                    {
-                      point_matrix(i, j)             = k[i][j];
-                      point_matrix(dim + i, dim + j) = k[i][j];
-                      point_matrix(i, dim + j)       = -k[i][j];
-                      point_matrix(dim + i, j)       = -k[i][j];
-                    }
-                }
-              for (unsigned int i = 0; i < 2 * dim; ++i)
-                for (unsigned int j = 0; j < 2 * dim; ++j)
-                  system_matrix.add(local[i], local[j], point_matrix(i, j));
+              point_matrix.reinit(n, n);
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int j = 0; j < n; ++j)
+                  point_matrix(i, j) =
+                    factor[i] * factor[j] * k[i % dim][j % dim];
+              system_matrix.add(local, point_matrix);
             }
         }
 
@@ -541,29 +725,31 @@ namespace grainczm
       // contact force F on a node enters as internal force -F.
       for (auto &node : contact_nodes)
         {
+          if (!node.owned)
+            continue;
           // Penetration from the displacement and the reference gap, not from
           // absolute positions: y0 + u_y would lose u_y's last digits.
           const double gap = node.top ? (top_y - node.y0) - current_shortening :
                                         node.y0 - bottom_y;
-          const double penetration =
-            (node.top ? u[node.dof_y] : -u[node.dof_y]) - gap;
-          const double k    = contact_stiffness * node.weight;
-          node.normal_force = 0.;
-          node.trial_anchor = u[node.dof_x];
+          const double u_x = v[node.dof_x], u_y = v[node.dof_y];
+          const double penetration = (node.top ? u_y : -u_y) - gap;
+          const double k           = contact_stiffness * node.weight;
+          node.normal_force        = 0.;
+          node.trial_anchor        = u_x;
           if (penetration < 0)
             continue; // open: no force, the friction spring follows the node
           node.normal_force        = k * penetration;
           const double normal_sign = node.top ? -1. : 1.; // F_y direction
-          internal_force[node.dof_y] -= normal_sign * node.normal_force;
-          const double slip_trial = u[node.dof_x] - node.committed_anchor;
+          point_forces(node.dof_y) -= normal_sign * node.normal_force;
+          const double slip_trial = u_x - node.committed_anchor;
           double       tangential = -k * slip_trial;
           const double limit   = parameters.platen_friction * node.normal_force;
           const bool   sliding = std::abs(tangential) > limit;
           if (sliding)
             tangential = (tangential > 0 ? limit : -limit);
           node.trial_anchor =
-            sliding ? u[node.dof_x] + tangential / k : node.committed_anchor;
-          internal_force[node.dof_x] -= tangential;
+            sliding ? u_x + tangential / k : node.committed_anchor;
+          point_forces(node.dof_x) -= tangential;
           if (with_tangent)
             {
               // d(penetration)/d(u_y) = +1 on top, -1 at the bottom.
@@ -578,37 +764,65 @@ namespace grainczm
                                     parameters.platen_friction * k * dp);
             }
         }
+      point_forces.compress(VectorOperation::add);
+      internal_force.trilinos_vector().Update(1.,
+                                              point_forces.trilinos_vector(),
+                                              1.);
 
-      // Residual on the free DoFs; constrained rows become identities.
-      for (unsigned int i = 0; i < rhs.size(); ++i)
-        rhs[i] = homogeneous.is_constrained(i) ?
-                   0. :
-                   external_force[i] - internal_force[i];
+      // Residual on the free DoFs; prescribed rows become identities.
+      rhs = external_force;
+      rhs -= internal_force;
+      for (const auto &entry : prescribed)
+        if (owned_dofs.is_element(entry.first))
+          rhs(entry.first) = 0.;
+      rhs.compress(VectorOperation::insert);
       if (with_tangent)
-        for (const auto &line : homogeneous.get_lines())
-          {
-            const auto i = line.index;
-            for (auto entry = system_matrix.begin(i);
-                 entry != system_matrix.end(i);
-                 ++entry)
-              entry->value() = (entry->column() == i) ? 1. : 0.;
-            for (auto entry = system_matrix.begin(i);
-                 entry != system_matrix.end(i);
-                 ++entry)
-              if (entry->column() != i)
-                system_matrix.set(entry->column(), i, 0.);
-          }
+        {
+          system_matrix.compress(VectorOperation::add);
+          eliminate_prescribed_rows_and_columns();
+        }
     }
 
     template <int dim>
-    const SparseMatrix<double> &
+    void
+    GrainModel<dim>::eliminate_prescribed_rows_and_columns()
+    {
+      // Directly on the Epetra rows (one pass, no searches): a prescribed
+      // row becomes d e_i, a prescribed column is zeroed elsewhere, which
+      // keeps the tangent symmetric where it is and is exact because the
+      // correction is zero there.
+      auto &matrix =
+        const_cast<Epetra_CrsMatrix &>(system_matrix.trilinos_matrix());
+      const Epetra_Map &columns = matrix.ColMap(), &rows = matrix.RowMap();
+      std::vector<bool> prescribed_column(columns.NumMyElements());
+      for (int c = 0; c < columns.NumMyElements(); ++c)
+        prescribed_column[c] = is_prescribed[columns.GID(c)];
+      for (int r = 0; r < rows.NumMyElements(); ++r)
+        {
+          int     n;
+          double *values;
+          int    *indices;
+          matrix.ExtractMyRowView(r, n, values, indices);
+          const bool prescribed_row = is_prescribed[rows.GID(r)];
+          for (int j = 0; j < n; ++j)
+            if (prescribed_row)
+              values[j] = columns.GID(indices[j]) == rows.GID(r) ?
+                            prescribed_diagonal :
+                            0.;
+            else if (prescribed_column[indices[j]])
+              values[j] = 0.;
+        }
+    }
+
+    template <int dim>
+    const MatrixType &
     GrainModel<dim>::tangent() const
     {
       return system_matrix;
     }
 
     template <int dim>
-    const Vector<double> &
+    const VectorType &
     GrainModel<dim>::right_hand_side() const
     {
       return rhs;
@@ -619,65 +833,127 @@ namespace grainczm
     GrainModel<dim>::commit()
     {
       for (auto &point : points)
-        {
-          committed_interface_work +=
-            point.weight * 0.5 *
-            ((point.committed_traction + point.trial_traction) *
-             (point.trial_jump - point.committed_jump));
-          point.committed          = point.trial;
-          point.committed_jump     = point.trial_jump;
-          point.committed_traction = point.trial_traction;
-        }
+        if (point.owned)
+          {
+            committed_interface_work +=
+              point.weight * 0.5 *
+              ((point.committed_traction + point.trial_traction) *
+               (point.trial_jump - point.committed_jump));
+            point.committed          = point.trial;
+            point.committed_jump     = point.trial_jump;
+            point.committed_traction = point.trial_traction;
+          }
       for (auto &node : contact_nodes)
-        node.committed_anchor = node.trial_anchor;
+        if (node.owned)
+          node.committed_anchor = node.trial_anchor;
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::synchronize_interface_points()
+    {
+      if (Utilities::MPI::n_mpi_processes(communicator) == 1)
+        return;
+      // Every process sends the committed state of the points it evaluates.
+      struct State
+      {
+        unsigned int              index;
+        CohesiveLaw::History<dim> history;
+        std::array<double, dim>   jump, traction;
+      };
+      static_assert(std::is_trivially_copyable<State>::value,
+                    "State is sent as bytes");
+      std::vector<State> mine;
+      for (unsigned int i = 0; i < points.size(); ++i)
+        if (points[i].owned)
+          {
+            State state{i, points[i].committed, {}, {}};
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                state.jump[c]     = points[i].committed_jump[c];
+                state.traction[c] = points[i].committed_traction[c];
+              }
+            mine.push_back(state);
+          }
+      const int        n_bytes = mine.size() * sizeof(State);
+      const int        n_ranks = Utilities::MPI::n_mpi_processes(communicator);
+      std::vector<int> counts(n_ranks), offsets(n_ranks, 0);
+      MPI_Allgather(
+        &n_bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, communicator);
+      for (int r = 1; r < n_ranks; ++r)
+        offsets[r] = offsets[r - 1] + counts[r - 1];
+      std::vector<State> all((offsets.back() + counts.back()) / sizeof(State));
+      MPI_Allgatherv(mine.data(),
+                     n_bytes,
+                     MPI_BYTE,
+                     all.data(),
+                     counts.data(),
+                     offsets.data(),
+                     MPI_BYTE,
+                     communicator);
+      for (const State &state : all)
+        {
+          auto &point     = points[state.index];
+          point.committed = state.history;
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              point.committed_jump[c]     = state.jump[c];
+              point.committed_traction[c] = state.traction[c];
+            }
+        }
     }
 
     template <int dim>
     double
     GrainModel<dim>::top_reaction() const
     {
-      double sum = 0;
+      double local = 0;
       if (parameters.platen_condition ==
           ModelParameters::PlatenCondition::contact)
         {
           for (const auto &node : contact_nodes)
-            if (node.top)
-              sum += node.normal_force;
-          return sum;
+            if (node.owned && node.top)
+              local += node.normal_force;
+          return sum(local);
         }
       // Compressing, the internal force on the top nodes points down.
       for (const auto dof : top_y_dofs)
-        sum -= internal_force[dof];
-      return sum;
+        if (owned_dofs.is_element(dof))
+          local -= internal_force[dof];
+      return sum(local);
     }
 
     template <int dim>
     double
     GrainModel<dim>::bottom_reaction() const
     {
-      double sum = 0;
+      double local = 0;
       if (parameters.platen_condition ==
           ModelParameters::PlatenCondition::contact)
         {
           for (const auto &node : contact_nodes)
-            if (!node.top)
-              sum += node.normal_force;
-          return sum;
+            if (node.owned && !node.top)
+              local += node.normal_force;
+          return sum(local);
         }
       for (const auto dof : bottom_y_dofs)
-        sum += internal_force[dof];
-      return sum;
+        if (owned_dofs.is_element(dof))
+          local += internal_force[dof];
+      return sum(local);
     }
 
     template <int dim>
     double
     GrainModel<dim>::force_scale() const
     {
-      double reactions = 0, stiffest = 0;
-      for (const auto &line : homogeneous.get_lines())
-        reactions += internal_force[line.index] * internal_force[line.index];
+      double local = 0, stiffest = 0;
+      for (const auto &entry : prescribed)
+        if (owned_dofs.is_element(entry.first))
+          local += internal_force[entry.first] * internal_force[entry.first];
       for (const auto &node : contact_nodes)
-        reactions += node.normal_force * node.normal_force;
+        if (node.owned)
+          local += node.normal_force * node.normal_force;
+      const double reactions = sum(local);
       for (unsigned int m = 0; m < materials.n_minerals(); ++m)
         stiffest = std::max(stiffest, materials.mineral(m).youngs_modulus);
       // A floor when the reactions vanish (an unloaded or a fully broken
@@ -704,22 +980,25 @@ namespace grainczm
 
     template <int dim>
     double
-    GrainModel<dim>::lateral_strain(const Vector<double> &u) const
+    GrainModel<dim>::lateral_strain(const VectorType &u) const
     {
       if (left_x_dofs.empty() || right_x_dofs.empty())
         return 0.;
       double left = 0, right = 0;
       for (const auto dof : left_x_dofs)
-        left += u[dof];
+        if (owned_dofs.is_element(dof))
+          left += u[dof];
       for (const auto dof : right_x_dofs)
-        right += u[dof];
-      return (right / right_x_dofs.size() - left / left_x_dofs.size()) /
+        if (owned_dofs.is_element(dof))
+          right += u[dof];
+      return (sum(right) / right_x_dofs.size() -
+              sum(left) / left_x_dofs.size()) /
              specimen_width;
     }
 
     template <int dim>
     double
-    GrainModel<dim>::grain_energy(const Vector<double> &u) const
+    GrainModel<dim>::grain_energy(const VectorType &u) const
     {
       return 0.5 * grain_stiffness.matrix_norm_square(u);
     }
@@ -728,26 +1007,35 @@ namespace grainczm
     double
     GrainModel<dim>::interface_work() const
     {
-      return committed_interface_work;
+      return sum(committed_interface_work);
     }
 
     template <int dim>
     SymmetricTensor<2, dim>
-    GrainModel<dim>::stress_at(const Vector<double> &u,
-                               const Point<dim>     &p) const
+    GrainModel<dim>::stress_at(const VectorType &u, const Point<dim> &p) const
     {
+      const VectorType    &v = ghosted(u);
       const MappingQ1<dim> mapping;
       const auto           found =
         GridTools::find_active_cell_around_point(mapping, dof_handler, p);
-      const Quadrature<dim> quadrature(found.second);
-      FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients);
-      fe_values.reinit(found.first);
-      std::vector<SymmetricTensor<2, dim>> strain(1);
-      fe_values[FEValuesExtractors::Vector(0)].get_function_symmetric_gradients(
-        u, strain);
-      const auto [lambda, mu] = lame_parameters(found.first->material_id());
-      return lambda * trace(strain[0]) * unit_symmetric_tensor<dim>() +
-             2 * mu * strain[0];
+      // The cell's owner evaluates, the others add zero.
+      SymmetricTensor<2, dim> stress;
+      if (found.first->is_locally_owned())
+        {
+          const Quadrature<dim> quadrature(found.second);
+          FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients);
+          fe_values.reinit(found.first);
+          std::vector<SymmetricTensor<2, dim>> strain(1);
+          fe_values[FEValuesExtractors::Vector(0)]
+            .get_function_symmetric_gradients(v, strain);
+          const auto [lambda, mu] = lame_parameters(found.first->material_id());
+          stress = lambda * trace(strain[0]) * unit_symmetric_tensor<dim>() +
+                   2 * mu * strain[0];
+        }
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = i; j < dim; ++j)
+          stress[i][j] = sum(stress[i][j]);
+      return stress;
     }
 
     template <int dim>
@@ -759,11 +1047,12 @@ namespace grainczm
 
     template <int dim>
     void
-    GrainModel<dim>::cell_stresses(const Vector<double> &u,
-                                   Vector<double>       &xx,
-                                   Vector<double>       &yy,
-                                   Vector<double>       &xy) const
+    GrainModel<dim>::cell_stresses(const VectorType &u,
+                                   Vector<double>   &xx,
+                                   Vector<double>   &yy,
+                                   Vector<double>   &xy) const
     {
+      const VectorType &v = ghosted(u);
       xx.reinit(triangulation.n_active_cells());
       yy.reinit(triangulation.n_active_cells());
       xy.reinit(triangulation.n_active_cells());
@@ -773,27 +1062,28 @@ namespace grainczm
                               update_gradients | update_JxW_values);
       std::vector<SymmetricTensor<2, dim>> strain(quadrature.size());
       for (const auto &cell : dof_handler.active_cell_iterators())
-        {
-          fe_values.reinit(cell);
-          fe_values[FEValuesExtractors::Vector(0)]
-            .get_function_symmetric_gradients(u, strain);
-          const auto [lambda, mu] = lame_parameters(cell->material_id());
-          SymmetricTensor<2, dim> mean;
-          double                  area = 0;
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            {
-              mean +=
-                (lambda * trace(strain[q]) * unit_symmetric_tensor<dim>() +
-                 2 * mu * strain[q]) *
-                fe_values.JxW(q);
-              area += fe_values.JxW(q);
-            }
-          mean /= area;
-          const auto c = cell->active_cell_index();
-          xx[c]        = mean[0][0];
-          yy[c]        = mean[1][1];
-          xy[c]        = mean[0][1];
-        }
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values[FEValuesExtractors::Vector(0)]
+              .get_function_symmetric_gradients(v, strain);
+            const auto [lambda, mu] = lame_parameters(cell->material_id());
+            SymmetricTensor<2, dim> mean;
+            double                  area = 0;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              {
+                mean +=
+                  (lambda * trace(strain[q]) * unit_symmetric_tensor<dim>() +
+                   2 * mu * strain[q]) *
+                  fe_values.JxW(q);
+                area += fe_values.JxW(q);
+              }
+            mean /= area;
+            const auto c = cell->active_cell_index();
+            xx[c]        = mean[0][0];
+            yy[c]        = mean[1][1];
+            xy[c]        = mean[0][1];
+          }
     }
 
     template <int dim>
@@ -804,9 +1094,9 @@ namespace grainczm
       // contact narrower than an element, the one node's share.
       double width = 0;
       for (const auto &node : contact_nodes)
-        if (node.top && node.normal_force > 0)
+        if (node.owned && node.top && node.normal_force > 0)
           width += node.weight;
-      return width;
+      return sum(width);
     }
 
     template <int dim>
@@ -815,7 +1105,10 @@ namespace grainczm
     {
       std::array<unsigned int, CohesiveLaw::n_crack_states> counts{};
       for (const auto &point : points)
-        ++counts[static_cast<unsigned int>(point.committed.crack_state())];
+        if (point.owned)
+          ++counts[static_cast<unsigned int>(point.committed.crack_state())];
+      for (auto &count : counts)
+        count = Utilities::MPI::sum(count, communicator);
       return counts;
     }
 

@@ -22,7 +22,7 @@ namespace grainczm
         using Point = Model::InterfacePoint<2>;
         LineCells cells;
         for (const Point &p : model.interface_points())
-          cells.points.push_back({p.position[0], p.position[1]});
+          cells.points.push_back({{p.position[0], p.position[1]}});
         const auto field = [&](const char *name, const auto &value) {
           std::vector<double> values;
           for (const Point &p : model.interface_points())
@@ -54,15 +54,16 @@ namespace grainczm
     void
     Snapshots::write(const unsigned int              step,
                      const double                    time,
-                     const Model::GrainModel<2>     &model,
+                     Model::GrainModel<2>           &model,
                      const Mesh::GrainMeshData      &data,
-                     const dealii::Vector<double>   &u,
+                     const Model::VectorType        &u,
                      const dealii::Triangulation<2> &triangulation)
     {
+      const MPI_Comm communicator = model.get_communicator();
+      const bool     root =
+        dealii::Utilities::MPI::this_mpi_process(communicator) == 0;
       char number[16];
       std::snprintf(number, sizeof(number), "%04u", step);
-      const std::string grains_file =
-        std::string("solution-") + number + ".vtu";
       const std::string interfaces_file =
         std::string("interfaces-") + number + ".vtu";
 
@@ -78,7 +79,7 @@ namespace grainczm
       dealii::DataOut<2> data_out;
       data_out.attach_dof_handler(model.get_dof_handler());
       data_out.add_data_vector(
-        u,
+        model.ghosted(u),
         std::vector<std::string>(2, "displacement"),
         dealii::DataOut<2>::type_dof_data,
         std::vector<
@@ -90,9 +91,12 @@ namespace grainczm
       data_out.add_data_vector(yy, "stress_yy");
       data_out.add_data_vector(xy, "stress_xy");
       data_out.build_patches();
-      std::ofstream grains_out(directory / grains_file);
-      data_out.write_vtu(grains_out);
+      const std::string grains_file = data_out.write_vtu_with_pvtu_record(
+        directory.string() + "/", "solution", step, communicator, 4);
 
+      model.synchronize_interface_points();
+      if (!root)
+        return;
       write_interfaces(directory / interfaces_file, model, data);
       grains_series.emplace_back(time, grains_file);
       interfaces_series.emplace_back(time, interfaces_file);

@@ -1,15 +1,124 @@
-#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
 
 #include <grainczm/base/exceptions.h>
 #include <grainczm/solvers/newton.h>
 
-#include <cstdio>
-#include <cstdlib>
+#include <algorithm>
+#include <memory>
 
 namespace grainczm
 {
   namespace Solvers
   {
+    void
+    LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      namespace Patterns = dealii::Patterns;
+      prm.enter_subsection("Linear solver");
+      prm.declare_entry(
+        "Type",
+        "direct",
+        Patterns::Selection("direct|iterative"),
+        "direct: a parallel sparse LU (robust after the peak, where the "
+        "tangent is indefinite); iterative: GMRES preconditioned by "
+        "algebraic multigrid (Trilinos ML), cheaper on large meshes.");
+      prm.declare_entry("Direct solver package",
+                        "Amesos_Mumps",
+                        Patterns::Selection("Amesos_Mumps|Amesos_Klu"),
+                        "The Amesos package of the direct solver: MUMPS "
+                        "(parallel, the default) or KLU (serial).");
+      prm.declare_entry("Tolerance",
+                        "1e-6",
+                        Patterns::Double(0),
+                        "Iterative solver: converged when |K x - b| < "
+                        "tolerance x |b| [-].");
+      prm.declare_entry("Maximum iterations",
+                        "1000",
+                        Patterns::Integer(1),
+                        "Iterative solver: GMRES iterations allowed [-].");
+      prm.leave_subsection();
+    }
+
+    void
+    LinearSolverParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Linear solver");
+      type = prm.get("Type") == "iterative" ? Type::iterative : Type::direct;
+      direct_package = prm.get("Direct solver package");
+      tolerance      = prm.get_double("Tolerance");
+      max_iterations = prm.get_integer("Maximum iterations");
+      prm.leave_subsection();
+      if (!(tolerance > 0 && tolerance < 1))
+        throw InputError("Linear solver/Tolerance must lie in (0, 1).");
+    }
+
+    LinearSolver::LinearSolver(const LinearSolverParameters &parameters,
+                               const dealii::DoFHandler<2>  &dof_handler)
+        : parameters(parameters)
+    {
+      if (parameters.type == LinearSolverParameters::Type::iterative)
+        dealii::DoFTools::extract_constant_modes(dof_handler,
+                                                 dealii::ComponentMask(),
+                                                 constant_modes);
+    }
+
+    LinearSolver::~LinearSolver() = default;
+
+    unsigned int
+    LinearSolver::solve(const Model::MatrixType &matrix,
+                        Model::VectorType       &x,
+                        const Model::VectorType &b)
+    {
+      if (parameters.type == LinearSolverParameters::Type::direct)
+        {
+          dealii::SolverControl                  control(1, 0);
+          dealii::TrilinosWrappers::SolverDirect direct(
+            control,
+            dealii::TrilinosWrappers::SolverDirect::AdditionalData(
+              false, parameters.direct_package));
+          direct.solve(matrix, x, b);
+          return 1;
+        }
+      if (!amg || 2 * last_iterations > 3 * iterations_after_rebuild)
+        {
+          dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
+          data.elliptic              = true;
+          data.constant_modes        = constant_modes;
+          data.aggregation_threshold = 1e-4;
+          data.smoother_sweeps       = 2;
+          amg = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
+          amg->initialize(matrix, data);
+          iterations_after_rebuild = 0;
+        }
+      dealii::SolverControl                 control(parameters.max_iterations,
+                                    parameters.tolerance * b.l2_norm());
+      dealii::TrilinosWrappers::SolverGMRES gmres(
+        control,
+        dealii::TrilinosWrappers::SolverGMRES::AdditionalData(false, 100));
+      x = 0.;
+      try
+        {
+          gmres.solve(matrix, x, b, *amg);
+        }
+      catch (const std::exception &)
+        {
+          // No convergence, or AztecOO's "loss of precision" once Newton's
+          // residual is at round-off: Newton judges the correction by the
+          // residual it gives (and cuts the step back if it is poor); the
+          // next solve starts from a new hierarchy.
+          amg.reset();
+          return control.last_step();
+        }
+      last_iterations = control.last_step();
+      if (iterations_after_rebuild == 0)
+        iterations_after_rebuild = std::max(1u, last_iterations);
+      return last_iterations;
+    }
+
     void
     NewtonParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
@@ -31,6 +140,7 @@ namespace grainczm
                         "Times a Newton correction may be halved while it does "
                         "not reduce the residual [-].");
       prm.leave_subsection();
+      LinearSolverParameters::declare_parameters(prm);
     }
 
     void
@@ -44,21 +154,48 @@ namespace grainczm
       prm.leave_subsection();
       if (!(tolerance > 0))
         throw InputError("Newton/Tolerance must be > 0.");
+      linear.parse_parameters(prm);
     }
+
+    template <int dim>
+    Newton<dim>::Newton(const Model::GrainModel<dim> &model,
+                        const NewtonParameters       &parameters)
+        : parameters(parameters)
+        , linear(parameters.linear, model.get_dof_handler())
+    {}
 
     template <int dim>
     NewtonResult
     newton_step(Model::GrainModel<dim> &model,
-                dealii::Vector<double> &u,
+                Model::VectorType      &u,
                 const NewtonParameters &parameters)
     {
+      Newton<dim> newton(model, parameters);
+      return newton.solve_step(model, u);
+    }
+
+    template <int dim>
+    NewtonResult
+    Newton<dim>::solve_step(Model::GrainModel<dim> &model,
+                            Model::VectorType      &u,
+                            dealii::TimerOutput    *timer)
+    {
+      // A scope that is timed only when there is a timer.
+      const auto timed = [timer](const char *section) {
+        return timer ?
+                 std::make_unique<dealii::TimerOutput::Scope>(*timer, section) :
+                 nullptr;
+      };
       NewtonResult result{false, 0, {}};
       model.apply_boundary_values(u);
-      dealii::Vector<double>      du(u.size());
-      dealii::SparseDirectUMFPACK direct;
+      Model::VectorType du    = model.create_vector();
+      Model::VectorType start = model.create_vector();
       for (unsigned int iteration = 0;; ++iteration)
         {
-          model.assemble(u, true);
+          {
+            const auto scope = timed("assembly with tangent");
+            model.assemble(u, true);
+          }
           const double residual =
             model.right_hand_side().l2_norm() / model.force_scale();
           result.residuals.push_back(residual);
@@ -73,24 +210,29 @@ namespace grainczm
               result.iterations = iteration;
               return result;
             }
-          // After the peak the tangent is indefinite: a direct LU solve.
-          direct.initialize(model.tangent());
-          direct.vmult(du, model.right_hand_side());
+          {
+            const auto scope = timed("linear solve");
+            result.linear_iterations +=
+              linear.solve(model.tangent(), du, model.right_hand_side());
+          }
           model.distribute_correction(du);
           // Backtracking line search on the residual norm: the full step is
           // taken whenever it reduces the residual (so quadratic convergence
           // is kept near the solution); stick-slip and open-close switches of
           // the platen contact otherwise make Newton cycle.
-          const double           before = model.right_hand_side().l2_norm();
-          double                 length = 1.;
-          dealii::Vector<double> start(u);
+          const double before = model.right_hand_side().l2_norm();
+          double       length = 1.;
+          start               = u;
           for (unsigned int halving = 0;; ++halving)
             {
               u = start;
               u.add(length, du);
               if (halving == parameters.max_line_search_halvings)
                 break;
-              model.assemble(u, false);
+              {
+                const auto scope = timed("assembly of the residual");
+                model.assemble(u, false);
+              }
               if (model.right_hand_side().l2_norm() < before)
                 break;
               length /= 2;
@@ -98,9 +240,10 @@ namespace grainczm
         }
     }
 
+    template class Newton<2>;
     template NewtonResult
     newton_step(Model::GrainModel<2> &,
-                dealii::Vector<double> &,
+                Model::VectorType &,
                 const NewtonParameters &);
   } // namespace Solvers
 } // namespace grainczm

@@ -1,21 +1,25 @@
 #ifndef grainczm_model_grain_model_h
 #define grainczm_model_grain_model_h
 
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/grid/tria.h>
-#include <deal.II/lac/affine_constraints.h>
-#include <deal.II/lac/sparse_matrix.h>
-#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
 #include <grainczm/cohesive_law/cohesive_law.h>
 #include <grainczm/mesh/grain_mesh_reader.h>
 
+#include <Epetra_Import.h>
+
 #include <array>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -32,9 +36,19 @@ namespace grainczm
    * interface pair of the grain mesh, loaded by platens at the top and the
    * bottom. It assembles the residual and the consistent tangent for a given
    * displacement; the solvers drive it. Parameter subsection "Model".
+   *
+   * Parallel layout (doc/architecture.md): the triangulation may be a
+   * parallel::shared::Triangulation, so that every process knows the whole
+   * mesh; each process owns the DoFs deal.II gives it, evaluates the
+   * interface points whose first node it owns and the contact nodes it
+   * owns, and writes into Trilinos matrices and vectors that sum the
+   * contributions to rows owned elsewhere (compress(add)).
    */
   namespace Model
   {
+    using VectorType = dealii::TrilinosWrappers::MPI::Vector;
+    using MatrixType = dealii::TrilinosWrappers::SparseMatrix;
+
     struct ModelParameters
     {
       bool plane_stress;
@@ -51,6 +65,12 @@ namespace grainczm
       double contact_stiffness_factor = 10.;
       /// sigma_3 on the lateral sides [Pa] (biaxial test).
       double confining_stress = 0.;
+      /// Interface integration: nodal (Gauss-Lobatto, default) or Gauss.
+      enum class InterfaceQuadrature
+      {
+        nodal, ///< one point per node pair: a spring per pair
+        gauss  ///< two Gauss points per segment, each coupling both pairs
+      } interface_quadrature = InterfaceQuadrature::nodal;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -58,11 +78,22 @@ namespace grainczm
       parse_parameters(dealii::ParameterHandler &prm);
     };
 
-    /// One nodal interface point: a spring between two coincident nodes.
+    /**
+     * One interface quadrature point. With nodal quadrature it sits on a
+     * node pair (n_pairs = 1, shape 1): a spring between two coincident
+     * nodes. With Gauss quadrature it lies inside a segment and the jump
+     * interpolates both node pairs of the segment with the shape values.
+     */
     template <int dim>
     struct InterfacePoint
     {
-      std::array<dealii::types::global_dof_index, dim> dofs_a, dofs_b;
+      static constexpr unsigned int max_pairs = 2;
+      unsigned int                  n_pairs;
+      std::array<std::array<dealii::types::global_dof_index, dim>, max_pairs>
+                                    dofs_a, dofs_b;
+      std::array<double, max_pairs> shape;
+      /// Whether this process evaluates the point (it owns dofs_a[0][0]).
+      bool owned;
       /// Rows: normal (from grain a to grain b), tangent(s).
       dealii::Tensor<2, dim>    rotation;
       double                    weight;   ///< tributary length [m]
@@ -83,6 +114,7 @@ namespace grainczm
       /// Stick anchor of the friction spring (u_x where it sticks) [m].
       double committed_anchor = 0., trial_anchor = 0.;
       double normal_force = 0.; ///< trial, compression positive [N/m]
+      bool   owned;             ///< this process owns its DoFs
     };
 
     template <int dim>
@@ -97,6 +129,17 @@ namespace grainczm
       unsigned int
       n_dofs() const;
 
+      MPI_Comm
+      get_communicator() const;
+
+      /// A zero vector with this process's DoFs (the layout of u).
+      VectorType
+      create_vector() const;
+
+      /// u with the entries this process reads (its ghosts) imported.
+      const VectorType &
+      ghosted(const VectorType &u) const;
+
       const dealii::DoFHandler<dim> &
       get_dof_handler() const;
 
@@ -108,9 +151,19 @@ namespace grainczm
       void
       set_platen_shortening(const double shortening);
 
+      /**
+       * A first guess for the first step: the platens' @p shortening as a
+       * uniform axial strain (no lateral part, which would set every platen
+       * node sliding), so that Newton starts with the contact nodes close
+       * to their final penetrations instead of all of them switching at
+       * once.
+       */
+      void
+      homogeneous_compression(const double shortening, VectorType &u) const;
+
       /// Puts the prescribed platen values into @p u.
       void
-      apply_boundary_values(dealii::Vector<double> &u) const;
+      apply_boundary_values(VectorType &u) const;
 
       /**
        * Assembles, at displacement @p u with the committed histories: the
@@ -119,20 +172,25 @@ namespace grainczm
        * the reactions. Trial histories are stored in the interface points.
        */
       void
-      assemble(const dealii::Vector<double> &u, const bool with_tangent);
+      assemble(const VectorType &u, const bool with_tangent);
 
-      const dealii::SparseMatrix<double> &
+      const MatrixType &
       tangent() const;
-      const dealii::Vector<double> &
+      const VectorType &
       right_hand_side() const;
 
-      /// Distributes the homogeneous constraints into a Newton correction.
+      /// Sets the constrained entries of a Newton correction to zero.
       void
-      distribute_correction(dealii::Vector<double> &du) const;
+      distribute_correction(VectorType &du) const;
 
       /// Accepts the step: trial histories become committed, energies add up.
       void
       commit();
+
+      /// Makes every process's copy of every interface point's committed
+      /// state current (collective; before output of the interfaces).
+      void
+      synchronize_interface_points();
 
       /// Force the specimen exerts on the top / bottom platen (y component,
       /// per unit thickness, compression positive) [N/m].
@@ -153,11 +211,11 @@ namespace grainczm
 
       /// Mean lateral strain: (mean u_x on the right - on the left) / width.
       double
-      lateral_strain(const dealii::Vector<double> &u) const;
+      lateral_strain(const VectorType &u) const;
 
       /// Elastic energy in the grains, 1/2 u.K_grains.u [J/m].
       double
-      grain_energy(const dealii::Vector<double> &u) const;
+      grain_energy(const VectorType &u) const;
 
       /// Work done on the interfaces so far (committed) [J/m].
       double
@@ -165,24 +223,25 @@ namespace grainczm
 
       /// Stress in the grain at point @p p for displacement @p u [Pa].
       dealii::SymmetricTensor<2, dim>
-      stress_at(const dealii::Vector<double> &u,
-                const dealii::Point<dim>     &p) const;
+      stress_at(const VectorType &u, const dealii::Point<dim> &p) const;
 
       /// Width of the contact zone of the top platen: the summed tributary
       /// lengths of the nodes it presses on [m] (0 without contact platens).
       double
       top_contact_width() const;
 
-      /// The interface points, two per interface pair, in pair order.
+      /// The interface points, two per interface pair, in pair order (all of
+      /// them on every process; current after synchronize_interface_points).
       const std::vector<InterfacePoint<dim>> &
       interface_points() const;
 
-      /// Cell-averaged stress (xx, yy, xy) of every active cell [Pa].
+      /// Cell-averaged stress (xx, yy, xy) of every locally owned active
+      /// cell (zero elsewhere) [Pa].
       void
-      cell_stresses(const dealii::Vector<double> &u,
-                    dealii::Vector<double>       &xx,
-                    dealii::Vector<double>       &yy,
-                    dealii::Vector<double>       &xy) const;
+      cell_stresses(const VectorType       &u,
+                    dealii::Vector<double> &xx,
+                    dealii::Vector<double> &yy,
+                    dealii::Vector<double> &xy) const;
 
       /// Number of interface points in each CohesiveLaw::CrackState.
       std::array<unsigned int, CohesiveLaw::n_crack_states>
@@ -194,6 +253,14 @@ namespace grainczm
       void
       setup_interface_points();
       void
+      setup_sparsity();
+      /// Replaces the prescribed rows and columns by those of an identity.
+      void
+      eliminate_prescribed_rows_and_columns();
+      /// Sum over all processes.
+      double
+      sum(const double local) const;
+      void
       assemble_grain_stiffness();
       /// Lame's lambda and mu of a mineral, plane strain or plane stress.
       std::pair<double, double>
@@ -203,13 +270,24 @@ namespace grainczm
       const Mesh::GrainMeshData        &mesh_data;
       const Materials::MaterialLibrary &materials;
       ModelParameters                   parameters;
+      MPI_Comm                          communicator;
 
-      dealii::FESystem<dim>              fe;
-      dealii::DoFHandler<dim>            dof_handler;
-      dealii::AffineConstraints<double>  boundary_values, homogeneous;
-      dealii::SparsityPattern            sparsity;
-      dealii::SparseMatrix<double>       grain_stiffness, system_matrix;
-      dealii::Vector<double>             rhs, internal_force, external_force;
+      dealii::FESystem<dim>   fe;
+      dealii::DoFHandler<dim> dof_handler;
+      /// The DoFs this process owns, and those it reads (owned, those of
+      /// its cells, and the partner nodes of its interface points).
+      dealii::IndexSet owned_dofs, ghost_dofs;
+      /// Prescribed DoFs (all of them, on every process) and their values.
+      std::vector<std::pair<dealii::types::global_dof_index, double>>
+                        prescribed;
+      std::vector<bool> is_prescribed;
+      MatrixType        grain_stiffness, system_matrix;
+      VectorType        rhs, internal_force, external_force;
+      /// Interface and contact forces, written also to rows owned elsewhere.
+      VectorType         point_forces;
+      mutable VectorType u_ghost;
+      /// Built once: deal.II's vector assignment would build one per import.
+      std::unique_ptr<Epetra_Import>     ghost_importer;
       std::vector<CohesiveLaw::Law<dim>> laws;
       std::vector<InterfacePoint<dim>>   points;
       std::vector<ContactNode>           contact_nodes;
@@ -217,6 +295,8 @@ namespace grainczm
       std::vector<dealii::types::global_dof_index> top_y_dofs, bottom_y_dofs,
         left_x_dofs, right_x_dofs;
       double specimen_width, specimen_height, bottom_y, top_y, left_x, right_x;
+      /// Diagonal of the prescribed rows: the mean diagonal of K_grains.
+      double prescribed_diagonal;
       double committed_interface_work;
       double current_shortening;
     };

@@ -20,6 +20,8 @@ namespace grainczm
      * stress) and the interfaces as line cells (damage, opening, slip,
      * tractions, crack state, type). The .pvd series are rewritten after
      * every snapshot, so that a run stopped early still opens in ParaView.
+     * Collective: each process writes the grains it owns (one .vtu piece
+     * each, joined by a .pvtu), the first one the interfaces and the series.
      */
     class Snapshots
     {
@@ -29,9 +31,9 @@ namespace grainczm
       void
       write(const unsigned int              step,
             const double                    time,
-            const Model::GrainModel<2>     &model,
+            Model::GrainModel<2>           &model,
             const Mesh::GrainMeshData      &data,
-            const dealii::Vector<double>   &u,
+            const Model::VectorType        &u,
             const dealii::Triangulation<2> &triangulation);
 
     private:

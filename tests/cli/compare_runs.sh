@@ -1,0 +1,23 @@
+#!/bin/bash
+# Runs `grainczm run` twice and compares the statistics tables with numdiff
+# to a relative tolerance: the same physics from two set-ups (1 and 2 MPI
+# processes, direct and iterative linear solver).
+#   compare_runs.sh <grainczm> <relative tolerance> <prm> <out_a> <np_a> <prm_b> <out_b> <np_b>
+set -euo pipefail
+grainczm=$1 tolerance=$2
+run() { # prm output np
+  local prm=$1 out=$2 np=$3
+  if [ "$np" = 1 ]; then
+    "$grainczm" run "$prm"
+  else
+    # As root (containers, CI) Open MPI wants to be told that is intended.
+    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+      mpirun --oversubscribe -np "$np" "$grainczm" run "$prm"
+  fi
+  test -s "$out/statistics.csv"
+}
+run "$3" "$4" "$5"
+run "$6" "$7" "$8"
+# The step column and the counts must agree exactly, the rest to tolerance.
+numdiff -q -s ', \n' -r "$tolerance" "$4/statistics.csv" "$7/statistics.csv" \
+  && echo "statistics agree to relative $tolerance: $(wc -l < "$4/statistics.csv") lines"

@@ -1,0 +1,13 @@
+// The GoogleTest main of every test executable: MPI (which Trilinos needs,
+// even on one process) is initialised around the tests.
+#include <deal.II/base/mpi.h>
+
+#include <gtest/gtest.h>
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
