@@ -14,6 +14,7 @@
 #include <grainczm/model/partition.h>
 #include <grainczm/output/snapshots.h>
 #include <grainczm/output/statistics_table.h>
+#include <grainczm/solvers/explicit_dynamics.h>
 #include <grainczm/solvers/newton.h>
 
 #include <algorithm>
@@ -37,6 +38,7 @@ namespace grainczm
       struct RunParameters
       {
         std::string  mesh_file; ///< empty: generate from the grain sections
+        bool         explicit_solver;
         double       final_shortening; ///< [m], negative pulls
         unsigned int n_steps;
         unsigned int max_cut_backs;
@@ -59,6 +61,13 @@ namespace grainczm
                             Patterns::Double(),
                             "Total approach of the platens, in mm (negative "
                             "pulls the specimen apart).");
+          prm.declare_entry("Solver",
+                            "implicit",
+                            Patterns::Selection("implicit|explicit"),
+                            "implicit: Newton under platen displacement "
+                            "control (subsections Newton, Linear solver); "
+                            "explicit: damped central differences with "
+                            "staged loading (subsection Explicit).");
           prm.declare_entry("Number of steps",
                             "10",
                             Patterns::Integer(1),
@@ -91,6 +100,7 @@ namespace grainczm
           final_shortening =
             prm.get_double("Final platen displacement (mm)") * 1e-3;
           n_steps          = prm.get_integer("Number of steps");
+          explicit_solver  = prm.get("Solver") == "explicit";
           max_cut_backs    = prm.get_integer("Maximum step cut-backs");
           output_directory = prm.get("Output directory");
           output_every     = prm.get_integer("Snapshot every (steps)");
@@ -111,6 +121,7 @@ namespace grainczm
         declare_mesh_output_parameters(prm);
         Model::ModelParameters::declare_parameters(prm);
         Solvers::NewtonParameters::declare_parameters(prm);
+        Solvers::ExplicitParameters::declare_parameters(prm);
         RunParameters::declare_parameters(prm);
       }
 
@@ -172,6 +183,8 @@ namespace grainczm
       model_parameters.parse_parameters(prm);
       Solvers::NewtonParameters newton;
       newton.parse_parameters(prm);
+      Solvers::ExplicitParameters explicit_parameters;
+      explicit_parameters.parse_parameters(prm);
       RunParameters run;
       run.parse_parameters(prm);
 
@@ -231,6 +244,7 @@ namespace grainczm
           << dealii::Utilities::MPI::n_mpi_processes(communicator)
           << " MPI process(es)\n";
 
+      // The columns both solvers write, then their own.
       std::vector<std::string> columns = {"step",
                                           "platen_displacement_m",
                                           "axial_stress_Pa",
@@ -249,6 +263,90 @@ namespace grainczm
           std::replace(name.begin(), name.end(), ' ', '_');
           columns.push_back("points_" + name);
         }
+      const auto common_row = [&](const unsigned int       step,
+                                  const double             displacement,
+                                  const Model::VectorType &u) {
+        const double        force   = model.top_reaction();
+        const double        axial   = displacement / model.height();
+        const double        lateral = model.lateral_strain(u);
+        std::vector<double> row     = {static_cast<double>(step),
+                                       displacement,
+                                       force / model.width(),
+                                       axial,
+                                       lateral,
+                                       axial - lateral,
+                                       force,
+                                       model.bottom_reaction(),
+                                       model.external_work(),
+                                       model.grain_energy(u),
+                                       model.interface_work()};
+        for (const unsigned int count : model.crack_state_counts())
+          row.push_back(count);
+        return row;
+      };
+      Output::Snapshots snapshots(out);
+      if (run.explicit_solver)
+        {
+          for (const char *name : {"time_s",
+                                   "kinetic_energy_J_per_m",
+                                   "damping_work_J_per_m",
+                                   "energy_balance_error",
+                                   "kinetic_over_external_work",
+                                   "platen_force_difference",
+                                   "unbalanced_force_ratio",
+                                   "time_steps"})
+            columns.push_back(name);
+          std::optional<Output::StatisticsTable> statistics;
+          on_root(communicator, [&]() { statistics.emplace(out, columns); });
+          dealii::Timer                  timer;
+          Solvers::ExplicitDynamics<2>   solver(model, explicit_parameters);
+          log << "Explicit: " << solver.time_step_report() << "\n";
+          const double increment = run.final_shortening / run.n_steps;
+          for (unsigned int stage = 1; stage <= run.n_steps; ++stage)
+            {
+              const auto   result = solver.run_stage(increment);
+              const auto  &u      = solver.displacement();
+              auto         row = common_row(stage, solver.platen_displacement(), u);
+              const double external = model.external_work();
+              const double balance =
+                external - (model.grain_energy(u) + model.interface_work() +
+                            solver.kinetic_energy() + solver.damping_work());
+              const double top = model.top_reaction(),
+                           bottom = model.bottom_reaction();
+              for (const double value :
+                   {solver.time(),
+                    solver.kinetic_energy(),
+                    solver.damping_work(),
+                    external != 0 ? balance / external : 0.,
+                    external != 0 ? solver.kinetic_energy() / external : 0.,
+                    top + bottom != 0 ? 2 * (top - bottom) / (top + bottom) : 0.,
+                    result.unbalanced_ratio,
+                    static_cast<double>(solver.n_steps())})
+                row.push_back(value);
+              if (root) // a long run never loses what it computed
+                statistics->add_row(row);
+              log << "stage " << std::setw(4) << stage << "  displacement "
+                  << std::setw(12) << solver.platen_displacement()
+                  << " m  axial stress " << std::setw(12)
+                  << top / model.width() * 1e-6 << " MPa  steps "
+                  << result.moving_steps << " + " << result.cycling_steps
+                  << " cycles, unbalanced " << result.unbalanced_ratio
+                  << (result.equilibrated ? "" : " (cycle limit reached)")
+                  << "\n";
+              log.flush();
+              if (run.output_every > 0 && stage % run.output_every == 0)
+                snapshots.write(stage, solver.time(), model, data, u, *triangulation);
+            }
+          log << "Done: " << run.n_steps << " stages, " << solver.n_steps()
+              << " time steps in " << timer.wall_time() << " s ("
+              << solver.n_steps() * model.n_dofs() / timer.wall_time()
+              << " DoF steps/s); results in " << out.string() << "\n";
+          if (run.output_every == 0 || run.n_steps % run.output_every != 0)
+            snapshots.write(run.n_steps, solver.time(), model, data,
+                            solver.displacement(), *triangulation);
+          return;
+        }
+
       columns.push_back("newton_iterations");
       std::optional<Output::StatisticsTable> statistics;
       on_root(communicator, [&]() { statistics.emplace(out, columns); });
@@ -257,7 +355,7 @@ namespace grainczm
       Model::VectorType  u = model.create_vector(), trial = u,
                         last_increment = u;
       double        last_step_size     = 0.;
-      double        displacement = 0, external_work = 0, previous_force = 0;
+      double        displacement = 0;
       const double  increment = run.final_shortening / run.n_steps;
       unsigned int  step      = 0;
       dealii::Timer timer;
@@ -267,7 +365,6 @@ namespace grainczm
                                  timing,
                                  dealii::TimerOutput::never,
                                  dealii::TimerOutput::wall_times);
-      Output::Snapshots   snapshots(out);
       while (std::abs(displacement) <
              std::abs(run.final_shortening) * (1 - 1e-12))
         {
@@ -309,26 +406,9 @@ namespace grainczm
           u              = trial;
           model.commit();
           ++step;
-          const double force = model.top_reaction();
-          external_work += 0.5 * (force + previous_force) * step_size;
-          previous_force = force;
           displacement += step_size;
-
-          const double        axial   = displacement / model.height();
-          const double        lateral = model.lateral_strain(u);
-          std::vector<double> row     = {static_cast<double>(step),
-                                         displacement,
-                                         force / model.width(),
-                                         axial,
-                                         lateral,
-                                         axial - lateral,
-                                         force,
-                                         model.bottom_reaction(),
-                                         external_work,
-                                         model.grain_energy(u),
-                                         model.interface_work()};
-          for (const unsigned int count : model.crack_state_counts())
-            row.push_back(count);
+          const double force = model.top_reaction();
+          auto         row   = common_row(step, displacement, u);
           row.push_back(result.iterations);
           if (root) // a long run never loses what it computed
             statistics->add_row(row);

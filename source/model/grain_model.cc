@@ -1,3 +1,4 @@
+#include <deal.II/base/array_view.h>
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/distributed/tria_base.h>
@@ -125,6 +126,9 @@ namespace grainczm
         , fe(FE_Q<dim>(1), dim)
         , dof_handler(triangulation)
         , committed_interface_work(0.)
+        , boundary_work(0.)
+        , trial_confinement_work(0.)
+        , committed_confinement_work(0.)
     {
       for (const auto &cell : triangulation.active_cell_iterators())
         if (cell->material_id() >= materials.n_minerals())
@@ -269,7 +273,7 @@ namespace grainczm
           "curve: the platens do not touch the specimen (boundary "
           "ids 1 and 3, meshes/README.md).");
 
-      set_platen_shortening(0.);
+      setup_prescribed_dofs();
 
       // Confinement: sigma_3 on the left and right sides, lumped to the
       // nodes of each face (half its length each), against the outer normal.
@@ -547,7 +551,19 @@ namespace grainczm
     void
     GrainModel<dim>::set_platen_shortening(const double shortening)
     {
+      // The prescribed DoFs never change, only the top platen's value: an
+      // explicit run calls this every time step.
       current_shortening = shortening;
+      for (const auto index : top_prescribed)
+        prescribed[index].second = -shortening;
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::setup_prescribed_dofs()
+    {
+      const double shortening = 0.;
+      current_shortening      = 0.;
       prescribed.clear();
       is_prescribed.assign(dof_handler.n_dofs(), false);
       const auto prescribe = [&](const types::global_dof_index dof,
@@ -578,6 +594,7 @@ namespace grainczm
                 });
               prescribe(lowest->dof_x, 0.);
             }
+          finish_prescribed_dofs();
           return;
         }
       const bool bonded =
@@ -585,7 +602,11 @@ namespace grainczm
       for (const auto dof : bottom_y_dofs)
         prescribe(dof, 0.);
       for (const auto dof : top_y_dofs)
-        prescribe(dof, -shortening);
+        {
+          if (!is_prescribed[dof])
+            top_prescribed.push_back(prescribed.size());
+          prescribe(dof, -shortening);
+        }
       // x: bonded ends, or a single node so that the specimen cannot slide.
       std::vector<std::pair<Point<dim>, types::global_dof_index>> x_dofs;
       for (const auto &cell : dof_handler.active_cell_iterators())
@@ -607,6 +628,17 @@ namespace grainczm
           })};
       for (const auto &entry : x_dofs)
         prescribe(entry.second, 0.);
+      finish_prescribed_dofs();
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::finish_prescribed_dofs()
+    {
+      prescribed_work.clear();
+      for (const auto &entry : prescribed)
+        if (owned_dofs.is_element(entry.first))
+          prescribed_work.push_back({entry.first, 0., 0., 0., 0.});
     }
 
     template <int dim>
@@ -769,6 +801,30 @@ namespace grainczm
                                               point_forces.trilinos_vector(),
                                               1.);
 
+      // What the supports and platens do on the specimen, for its external
+      // work: the reactions on the prescribed DoFs (f_int - f_ext there)
+      // and the contact forces on the nodes, with the displacements.
+      for (auto &entry : prescribed_work)
+        {
+          entry.trial_force =
+            internal_force[entry.dof] - external_force[entry.dof];
+          entry.trial_displacement = u[entry.dof];
+        }
+      for (auto &node : contact_nodes)
+        if (node.owned)
+          {
+            node.trial_u = {{v[node.dof_x], v[node.dof_y]}};
+            node.trial_force = {{0., 0.}};
+            if (node.normal_force > 0)
+              {
+                node.trial_force[1] = (node.top ? -1. : 1.) * node.normal_force;
+                const double k      = contact_stiffness * node.weight;
+                node.trial_force[0] = -k * (node.trial_u[0] - node.trial_anchor);
+              }
+          }
+      if (parameters.confining_stress > 0)
+        trial_confinement_work = external_force * u;
+
       // Residual on the free DoFs; prescribed rows become identities.
       rhs = external_force;
       rhs -= internal_force;
@@ -829,6 +885,13 @@ namespace grainczm
     }
 
     template <int dim>
+    const VectorType &
+    GrainModel<dim>::internal_forces() const
+    {
+      return internal_force;
+    }
+
+    template <int dim>
     void
     GrainModel<dim>::commit()
     {
@@ -845,7 +908,129 @@ namespace grainczm
           }
       for (auto &node : contact_nodes)
         if (node.owned)
-          node.committed_anchor = node.trial_anchor;
+          {
+            node.committed_anchor = node.trial_anchor;
+            for (unsigned int c = 0; c < 2; ++c)
+              boundary_work += 0.5 *
+                               (node.committed_force[c] + node.trial_force[c]) *
+                               (node.trial_u[c] - node.committed_u[c]);
+            node.committed_force = node.trial_force;
+            node.committed_u     = node.trial_u;
+          }
+      for (auto &entry : prescribed_work)
+        {
+          boundary_work += 0.5 * (entry.committed_force + entry.trial_force) *
+                           (entry.trial_displacement -
+                            entry.committed_displacement);
+          entry.committed_force        = entry.trial_force;
+          entry.committed_displacement = entry.trial_displacement;
+        }
+      committed_confinement_work = trial_confinement_work;
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::external_work() const
+    {
+      return sum(boundary_work) + committed_confinement_work;
+    }
+
+    template <int dim>
+    VectorType
+    GrainModel<dim>::lumped_mass(const double mass_scaling) const
+    {
+      // Row sums of the consistent mass matrix: for bilinear quadrilaterals
+      // each node gets a positive share (a quarter of a parallelogram).
+      VectorType                           mass(point_forces);
+      const QGauss<dim>                    quadrature(2);
+      FEValues<dim>                        fe_values(fe,
+                              quadrature,
+                              update_values | update_JxW_values);
+      const unsigned int                   n = fe.n_dofs_per_cell();
+      std::vector<types::global_dof_index> dofs(n);
+      std::vector<double>                  cell_mass(n);
+      mass = 0.;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const double density =
+              mass_scaling * materials.mineral(cell->material_id()).density;
+            fe_values.reinit(cell);
+            for (unsigned int i = 0; i < n; ++i)
+              {
+                cell_mass[i] = 0;
+                for (unsigned int q = 0; q < quadrature.size(); ++q)
+                  cell_mass[i] +=
+                    density * fe_values.shape_value(i, q) * fe_values.JxW(q);
+              }
+            cell->get_dof_indices(dofs);
+            mass.add(dofs, cell_mass);
+          }
+      mass.compress(VectorOperation::add);
+      VectorType owned(rhs);
+      owned.trilinos_vector().Update(1., mass.trilinos_vector(), 0.);
+      return owned;
+    }
+
+    template <int dim>
+    std::pair<double, double>
+    GrainModel<dim>::max_frequency_squared(const VectorType &mass) const
+    {
+      // Gershgorin: every eigenvalue of M^-1 K lies below the largest
+      // sum_j |K_ij| / m_i. Of the tangent (grains, interface springs with
+      // their current Bandis stiffness, contact penalty) and of the grains
+      // alone, to tell what limits the time step.
+      const auto row_bound = [&](const MatrixType &matrix) {
+        const Epetra_CrsMatrix &epetra = matrix.trilinos_matrix();
+        double                  bound  = 0;
+        for (int r = 0; r < epetra.NumMyRows(); ++r)
+          {
+            const auto gid = epetra.RowMap().GID(r);
+            if (is_prescribed[gid])
+              continue;
+            int     n;
+            double *values;
+            int    *indices;
+            epetra.ExtractMyRowView(r, n, values, indices);
+            double row = 0;
+            for (int j = 0; j < n; ++j)
+              row += std::abs(values[j]);
+            bound = std::max(bound, row / mass[gid]);
+          }
+        return Utilities::MPI::max(bound, communicator);
+      };
+      return {row_bound(system_matrix), row_bound(grain_stiffness)};
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::mean_boundary_force() const
+    {
+      double local[2] = {0, 0}; // sum of magnitudes, number of loaded DoFs
+      for (const auto &entry : prescribed_work)
+        if (entry.trial_force != 0)
+          {
+            local[0] += std::abs(entry.trial_force);
+            local[1] += 1;
+          }
+      for (const auto &node : contact_nodes)
+        if (node.owned && node.normal_force > 0)
+          {
+            local[0] += std::hypot(node.trial_force[0], node.trial_force[1]);
+            local[1] += 1;
+          }
+      double global[2];
+      Utilities::MPI::sum(ArrayView<const double>(local, 2),
+                          communicator,
+                          ArrayView<double>(global, 2));
+      return global[1] > 0 ? global[0] / global[1] : 0.;
+    }
+
+    template <int dim>
+    const std::vector<std::pair<types::global_dof_index, double>> &
+    GrainModel<dim>::prescribed_dofs() const
+    {
+      return prescribed;
     }
 
     template <int dim>

@@ -115,6 +115,10 @@ namespace grainczm
       double committed_anchor = 0., trial_anchor = 0.;
       double normal_force = 0.; ///< trial, compression positive [N/m]
       bool   owned;             ///< this process owns its DoFs
+      /// Displacement and contact force on the specimen (x, y), for the
+      /// external work.
+      std::array<double, 2> committed_u{}, trial_u{}, committed_force{},
+        trial_force{};
     };
 
     template <int dim>
@@ -178,6 +182,9 @@ namespace grainczm
       tangent() const;
       const VectorType &
       right_hand_side() const;
+      /// f_int of the last assembly (grains, interfaces, contact) [N/m].
+      const VectorType &
+      internal_forces() const;
 
       /// Sets the constrained entries of a Newton correction to zero.
       void
@@ -221,6 +228,34 @@ namespace grainczm
       double
       interface_work() const;
 
+      /// Work done on the specimen so far (committed) by the platens and
+      /// supports (reactions or contact forces times the displacements of
+      /// the nodes they act on) and by the confinement [J/m]. Contact
+      /// penalty springs are outside the specimen.
+      double
+      external_work() const;
+
+      /// Row-summed (lumped) mass of the grains, densities times
+      /// @p mass_scaling [kg/m per DoF].
+      VectorType
+      lumped_mass(const double mass_scaling) const;
+
+      /// Gershgorin bounds of the largest eigenvalue of M^-1 K [1/s^2]: of
+      /// the last assembled tangent (first) and of the grains alone
+      /// (second), for the explicit time step.
+      std::pair<double, double>
+      max_frequency_squared(const VectorType &mass) const;
+
+      /// Mean magnitude of the forces the platens and supports apply, per
+      /// loaded DoF (reactions on the prescribed DoFs, contact forces on the
+      /// nodes in contact) [N/m]; 0 when nothing is loaded.
+      double
+      mean_boundary_force() const;
+
+      /// Every prescribed DoF and its value (the same on all processes).
+      const std::vector<std::pair<dealii::types::global_dof_index, double>> &
+      prescribed_dofs() const;
+
       /// Stress in the grain at point @p p for displacement @p u [Pa].
       dealii::SymmetricTensor<2, dim>
       stress_at(const VectorType &u, const dealii::Point<dim> &p) const;
@@ -254,6 +289,11 @@ namespace grainczm
       setup_interface_points();
       void
       setup_sparsity();
+      /// The prescribed DoFs of the platen condition (built once).
+      void
+      setup_prescribed_dofs();
+      void
+      finish_prescribed_dofs();
       /// Replaces the prescribed rows and columns by those of an identity.
       void
       eliminate_prescribed_rows_and_columns();
@@ -281,6 +321,16 @@ namespace grainczm
       std::vector<std::pair<dealii::types::global_dof_index, double>>
                         prescribed;
       std::vector<bool> is_prescribed;
+      /// Indices into prescribed of the top platen's DoFs.
+      std::vector<unsigned int> top_prescribed;
+      /// Reaction and displacement of each owned prescribed DoF.
+      struct PrescribedWork
+      {
+        dealii::types::global_dof_index dof;
+        double committed_force, trial_force, committed_displacement,
+          trial_displacement;
+      };
+      std::vector<PrescribedWork> prescribed_work;
       MatrixType        grain_stiffness, system_matrix;
       VectorType        rhs, internal_force, external_force;
       /// Interface and contact forces, written also to rows owned elsewhere.
@@ -298,6 +348,8 @@ namespace grainczm
       /// Diagonal of the prescribed rows: the mean diagonal of K_grains.
       double prescribed_diagonal;
       double committed_interface_work;
+      double boundary_work; ///< this process's share [J/m]
+      double trial_confinement_work, committed_confinement_work;
       double current_shortening;
     };
   } // namespace Model

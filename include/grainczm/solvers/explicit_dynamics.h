@@ -1,0 +1,117 @@
+#ifndef grainczm_solvers_explicit_dynamics_h
+#define grainczm_solvers_explicit_dynamics_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <grainczm/model/grain_model.h>
+
+#include <string>
+
+namespace grainczm
+{
+  namespace Solvers
+  {
+    /// Subsection "Explicit": the damped central-difference solver.
+    struct ExplicitParameters
+    {
+      /// Delta t = safety x 2 / omega_max (Gershgorin bound) [-].
+      double time_step_safety = 0.8;
+      /// A prescribed Delta t [s]; 0: the computed stable one.
+      double prescribed_time_step = 0.;
+      /// Steps between re-estimates of the stable Delta t (Bandis
+      /// stiffening, contact) [-].
+      unsigned int time_step_update_interval = 200;
+      enum class Damping
+      {
+        local,   ///< Cundall's non-viscous: -alpha |F| sign(v)
+        viscous, ///< mass proportional: -c m v
+        kinetic, ///< velocities zeroed at each peak of the kinetic energy
+        none
+      } damping                 = Damping::local;
+      double local_damping      = 0.8; ///< alpha [-]
+      double viscous_damping    = 0.;  ///< c [1/s]
+      double mass_scaling       = 1.;  ///< densities multiplied by [-]
+      double platen_velocity    = 0.02; ///< [m/s]
+      bool   staged             = true; ///< stop and cycle after each stage
+      double unbalanced_tolerance = 1e-5; ///< mean unbalanced-force ratio
+      unsigned int max_cycles     = 20000; ///< per stage, while stopped
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /// What one stage did.
+    struct StageResult
+    {
+      unsigned int moving_steps = 0, cycling_steps = 0;
+      bool         equilibrated = false; ///< ratio below the tolerance
+      double       unbalanced_ratio = 0.;
+    };
+
+    /**
+     * Central-difference (leapfrog) integration of M a = f_ext - f_int(u)
+     * with a lumped mass, the interface law with its history committed
+     * every step, and quasi-static control by damping: the DEM way of the
+     * seed (section 5), on the same GrainModel as the implicit solver.
+     * The platens move at a constant velocity for a stage, then stop while
+     * the model is cycled until the mean unbalanced-force ratio (the mean
+     * |f_ext - f_int| over the free DoFs divided by the mean force the
+     * platens apply per loaded DoF) falls below the tolerance (staged
+     * loading); or they move all the time (continuous).
+     */
+    template <int dim>
+    class ExplicitDynamics
+    {
+    public:
+      ExplicitDynamics(Model::GrainModel<dim>   &model,
+                       const ExplicitParameters &parameters);
+
+      /// Moves the platens by @p increment (at the platen velocity, then
+      /// cycles if staged).
+      StageResult
+      run_stage(const double increment);
+
+      double
+      time() const;
+      double
+      time_step() const;
+      double
+      platen_displacement() const;
+      double
+      kinetic_energy() const;
+      /// Energy taken out by the damping so far [J/m].
+      double
+      damping_work() const;
+      /// Mean unbalanced-force ratio of the last step [-].
+      double
+      unbalanced_ratio() const;
+      const Model::VectorType &
+      displacement() const;
+      unsigned long
+      n_steps() const;
+      /// How Delta t was chosen (for the log).
+      const std::string &
+      time_step_report() const;
+
+    private:
+      /// One central-difference step with the platens moving at @p speed.
+      void
+      step(const double speed);
+      void
+      update_time_step();
+
+      Model::GrainModel<dim> &model;
+      ExplicitParameters      parameters;
+      Model::VectorType       u, velocity, mass;
+      std::vector<bool>       free; ///< per local entry: not prescribed
+      double        dt, current_time = 0, platen = 0, damping_energy = 0;
+      double        last_ratio = 1., last_kinetic = 0.;
+      unsigned long steps = 0;
+      std::string   report;
+    };
+  } // namespace Solvers
+} // namespace grainczm
+
+#endif

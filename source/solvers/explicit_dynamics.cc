@@ -1,0 +1,342 @@
+#include <deal.II/base/array_view.h>
+#include <deal.II/base/mpi.h>
+
+#include <grainczm/base/exceptions.h>
+#include <grainczm/solvers/explicit_dynamics.h>
+
+#include <Epetra_Map.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace grainczm
+{
+  namespace Solvers
+  {
+    void
+    ExplicitParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      namespace Patterns = dealii::Patterns;
+      prm.enter_subsection("Explicit");
+      prm.declare_entry("Time step safety factor",
+                        "0.8",
+                        Patterns::Double(0, 1),
+                        "Delta t = factor x 2 / omega_max, omega_max from the "
+                        "Gershgorin bound of M^-1 K (grains, interface "
+                        "springs, contact) [-].");
+      prm.declare_entry("Time step (s)",
+                        "0",
+                        Patterns::Double(0),
+                        "A prescribed Delta t in s; 0: the computed stable "
+                        "one. A value above the stable limit is an error.");
+      prm.declare_entry("Time step update interval",
+                        "200",
+                        Patterns::Integer(1),
+                        "Steps between re-estimates of the stable Delta t "
+                        "(the Bandis closure stiffens in compression) [-].");
+      prm.declare_entry("Damping",
+                        "local",
+                        Patterns::Selection("local|viscous|kinetic|none"),
+                        "local: Cundall's non-viscous damping -alpha |F| "
+                        "sign(v) per DoF (UDEC's default); viscous: -c m v; "
+                        "kinetic: velocities zeroed at each kinetic-energy "
+                        "peak; none.");
+      prm.declare_entry("Local damping coefficient",
+                        "0.8",
+                        Patterns::Double(0, 1),
+                        "alpha of the local damping [-] (0.8 as UDEC).");
+      prm.declare_entry("Viscous damping (1/s)",
+                        "0",
+                        Patterns::Double(0),
+                        "c of the viscous damping, in 1/s.");
+      prm.declare_entry("Mass scaling",
+                        "1",
+                        Patterns::Double(0),
+                        "Densities are multiplied by this factor; Delta t "
+                        "grows with its square root (quasi-static runs "
+                        "only) [-].");
+      prm.declare_entry("Platen velocity (m/s)",
+                        "0.02",
+                        Patterns::Double(0),
+                        "Speed of the top platen during a stage, in m/s "
+                        "(the seed: 0.02 for UCS and biaxial, 0.01 for the "
+                        "Brazilian test).");
+      prm.declare_entry("Loading",
+                        "staged",
+                        Patterns::Selection("staged|continuous"),
+                        "staged: move for a stage (Run/Number of steps "
+                        "stages), stop and cycle to equilibrium, as in the "
+                        "seed; continuous: never stop.");
+      prm.declare_entry("Unbalanced force tolerance",
+                        "1e-5",
+                        Patterns::Double(0),
+                        "A stage ends when the mean unbalanced force over the "
+                        "free DoFs, divided by the mean force the platens "
+                        "apply per loaded DoF, is below this [-].");
+      prm.declare_entry("Maximum cycles per stage",
+                        "20000",
+                        Patterns::Integer(1),
+                        "Cycles with the platens stopped before the stage "
+                        "ends anyway (with a note in the log) [-].");
+      prm.leave_subsection();
+    }
+
+    void
+    ExplicitParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Explicit");
+      time_step_safety          = prm.get_double("Time step safety factor");
+      prescribed_time_step      = prm.get_double("Time step (s)");
+      time_step_update_interval = prm.get_integer("Time step update interval");
+      const std::string name    = prm.get("Damping");
+      damping         = name == "viscous" ? Damping::viscous :
+                        name == "kinetic" ? Damping::kinetic :
+                        name == "none"    ? Damping::none :
+                                            Damping::local;
+      local_damping   = prm.get_double("Local damping coefficient");
+      viscous_damping = prm.get_double("Viscous damping (1/s)");
+      mass_scaling    = prm.get_double("Mass scaling");
+      platen_velocity = prm.get_double("Platen velocity (m/s)");
+      staged          = prm.get("Loading") == "staged";
+      unbalanced_tolerance = prm.get_double("Unbalanced force tolerance");
+      max_cycles           = prm.get_integer("Maximum cycles per stage");
+      prm.leave_subsection();
+      if (!(time_step_safety > 0))
+        throw InputError("Explicit/Time step safety factor must be > 0 "
+                         "(and at most 1).");
+      if (!(platen_velocity > 0))
+        throw InputError("Explicit/Platen velocity (m/s) must be > 0: with "
+                         "the platens at rest nothing would load the "
+                         "specimen.");
+      if (!(unbalanced_tolerance > 0))
+        throw InputError("Explicit/Unbalanced force tolerance must be > 0: a "
+                         "stage would never end.");
+      if (!(mass_scaling > 0))
+        throw InputError("Explicit/Mass scaling must be > 0.");
+    }
+
+    template <int dim>
+    ExplicitDynamics<dim>::ExplicitDynamics(
+      Model::GrainModel<dim>   &model,
+      const ExplicitParameters &parameters)
+        : model(model)
+        , parameters(parameters)
+        , u(model.create_vector())
+        , velocity(model.create_vector())
+        , mass(model.lumped_mass(parameters.mass_scaling))
+    {
+      // Prescribed DoFs follow the platens; the others are integrated.
+      const Epetra_BlockMap &map = u.trilinos_vector().Map();
+      free.assign(map.NumMyElements(), true);
+      for (const auto &entry : model.prescribed_dofs())
+        if (map.MyGID(static_cast<int>(entry.first)))
+          free[map.LID(static_cast<int>(entry.first))] = false;
+      model.set_platen_shortening(0.);
+      model.apply_boundary_values(u);
+      update_time_step();
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::update_time_step()
+    {
+      model.assemble(u, true);
+      const auto [full, grains] = model.max_frequency_squared(mass);
+      const double stable       = 2. / std::sqrt(full);
+      std::ostringstream out;
+      out << "stable limit 2/omega_max = " << stable << " s (omega_max from "
+          << "the Gershgorin bound of M^-1 K); the grains alone would allow "
+          << 2. / std::sqrt(grains) << " s, so the limit comes from "
+          << (full > 1.01 * grains ? "the interface springs and contact" :
+                                     "the grain elements");
+      if (parameters.prescribed_time_step > 0)
+        {
+          if (parameters.prescribed_time_step > stable)
+            {
+              if (steps == 0)
+                throw InputError(
+                  "Explicit/Time step (s) = " +
+                  std::to_string(parameters.prescribed_time_step) +
+                  " is above the stable limit " + std::to_string(stable) +
+                  " s of this mesh (2/omega_max): use at most that, or 0 "
+                  "for the computed step.");
+              dt = parameters.time_step_safety * stable;
+              out << "; the prescribed step is no longer stable: " << dt
+                  << " s";
+            }
+          else
+            dt = parameters.prescribed_time_step;
+        }
+      else
+        dt = parameters.time_step_safety * stable;
+      out << "; Delta t = " << dt << " s";
+      report = out.str();
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::step(const double speed)
+    {
+      if (steps > 0 && steps % parameters.time_step_update_interval == 0)
+        update_time_step();
+      // Forces at u_n; the history follows every step.
+      model.assemble(u, false);
+      model.commit();
+      const double *force = model.right_hand_side().trilinos_vector()[0];
+      const double *m     = mass.trilinos_vector()[0];
+      double       *v     = velocity.trilinos_vector()[0];
+      double       *x     = u.trilinos_vector()[0];
+      double        local[3] = {0, 0, 0}; // |F|, free DoFs, kinetic energy
+      double        dissipated = 0;
+      const double  alpha      = parameters.local_damping;
+      for (unsigned int i = 0; i < free.size(); ++i)
+        {
+          if (!free[i])
+            continue;
+          double damping = 0;
+          switch (parameters.damping)
+            {
+              case ExplicitParameters::Damping::local:
+                damping = v[i] > 0 ? -alpha * std::abs(force[i]) :
+                          v[i] < 0 ? alpha * std::abs(force[i]) :
+                                     0.;
+                break;
+              case ExplicitParameters::Damping::viscous:
+                damping = -parameters.viscous_damping * m[i] * v[i];
+                break;
+              default:
+                break;
+            }
+          const double v_new = v[i] + dt * (force[i] + damping) / m[i];
+          const double v_mid = 0.5 * (v[i] + v_new);
+          dissipated -= damping * v_mid * dt;
+          local[0] += std::abs(force[i]);
+          local[1] += 1;
+          local[2] += 0.5 * m[i] * v_mid * v_mid;
+          v[i] = v_new;
+          x[i] += dt * v_new;
+        }
+      double global[3];
+      dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 3),
+                                  model.get_communicator(),
+                                  dealii::ArrayView<double>(global, 3));
+      damping_energy += dealii::Utilities::MPI::sum(dissipated,
+                                                    model.get_communicator());
+      // Mean unbalanced force over the mean force the platens apply (in
+      // equilibrium f_int vanishes at the free DoFs, so it cannot be the
+      // scale).
+      const double boundary = model.mean_boundary_force();
+      last_ratio =
+        boundary > 0 && global[1] > 0 ? global[0] / global[1] / boundary : 0.;
+      // Kinetic damping: at a peak of the kinetic energy the motion is
+      // stopped; the energy taken out counts as damping.
+      if (parameters.damping == ExplicitParameters::Damping::kinetic &&
+          global[2] < last_kinetic)
+        {
+          damping_energy += global[2];
+          velocity = 0.;
+          global[2] = 0.;
+        }
+      last_kinetic = global[2];
+      platen += speed * dt;
+      current_time += dt;
+      model.set_platen_shortening(platen);
+      model.apply_boundary_values(u);
+      ++steps;
+    }
+
+    template <int dim>
+    StageResult
+    ExplicitDynamics<dim>::run_stage(const double increment)
+    {
+      StageResult  result;
+      const double distance = std::abs(increment);
+      // Whole steps at (about) the platen velocity, ending on the target.
+      const unsigned int n_moving = std::max(
+        1., std::ceil(distance / (parameters.platen_velocity * dt) - 1e-9));
+      const double speed = increment / (n_moving * dt);
+      for (unsigned int s = 0; s < n_moving; ++s)
+        step(speed);
+      result.moving_steps = n_moving;
+      if (parameters.staged)
+        while (result.cycling_steps < parameters.max_cycles)
+          {
+            step(0.);
+            ++result.cycling_steps;
+            if (last_ratio < parameters.unbalanced_tolerance)
+              break;
+          }
+      // The state at the end: forces and history at the final u.
+      model.assemble(u, false);
+      model.commit();
+      result.unbalanced_ratio = last_ratio;
+      result.equilibrated = last_ratio < parameters.unbalanced_tolerance;
+      return result;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::time() const
+    {
+      return current_time;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::time_step() const
+    {
+      return dt;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::platen_displacement() const
+    {
+      return platen;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::kinetic_energy() const
+    {
+      return last_kinetic;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::damping_work() const
+    {
+      return damping_energy;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::unbalanced_ratio() const
+    {
+      return last_ratio;
+    }
+
+    template <int dim>
+    const Model::VectorType &
+    ExplicitDynamics<dim>::displacement() const
+    {
+      return u;
+    }
+
+    template <int dim>
+    unsigned long
+    ExplicitDynamics<dim>::n_steps() const
+    {
+      return steps;
+    }
+
+    template <int dim>
+    const std::string &
+    ExplicitDynamics<dim>::time_step_report() const
+    {
+      return report;
+    }
+
+    template class ExplicitDynamics<2>;
+  } // namespace Solvers
+} // namespace grainczm
