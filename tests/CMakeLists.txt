@@ -4,7 +4,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-foreach(name test_cohesive_law test_materials test_grain_mesh test_model test_output)
+foreach(name test_cohesive_law test_materials test_grain_mesh test_model test_explicit test_output)
   add_executable(${name} ${name}.cc gtest_mpi_main.cc)
   target_link_libraries(${name} grainczm_lib GTest::gtest ${GMSH_LIBRARY})
   target_include_directories(${name} PRIVATE ${GMSH_INCLUDE_DIR})
@@ -31,7 +31,7 @@ add_test(NAME cli.run_small
   COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_small.prm
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.run_small PROPERTIES
-  PASS_REGULAR_EXPRESSION "Done: 3 steps")
+  PASS_REGULAR_EXPRESSION "Done: 3 steps" RESOURCE_LOCK output/test_run)
 
 # A user mesh: meshed by the gmsh executable, then run.
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/output/test_two_blocks)
@@ -93,10 +93,33 @@ function(grainczm_compare_runs name tolerance prm_a out_a np_a prm_b out_b np_b)
             ${CMAKE_SOURCE_DIR}/tests/cli/${prm_b} ${out_b} ${np_b}
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(cli.${name} PROPERTIES
-    PASS_REGULAR_EXPRESSION "statistics agree to relative ${tolerance}: 7 lines"
+    PASS_REGULAR_EXPRESSION "statistics agree to relative ${tolerance}: [0-9]+ lines"
     PROCESSORS 2 RESOURCE_LOCK ${out_a})
 endfunction()
 grainczm_compare_runs(mpi_same_statistics 1e-8
   run_mpi.prm output/test_run_np1 1 run_mpi_np2.prm output/test_run_np2 2)
 grainczm_compare_runs(iterative_solver_same_statistics 1e-6
   run_mpi.prm output/test_run_np1 1 run_mpi_iterative.prm output/test_run_iterative 2)
+
+# Explicit on 1 and 2 processes: every stage ends in equilibrium to the
+# unbalanced-force tolerance, so the states (displacement, stresses, strains,
+# reactions, stored energies, crack counts) agree to 1e-3; the paths do not
+# (the local damping's sign(v) amplifies round-off), so the external work
+# (which includes what the damping took) is left out.
+grainczm_compare_runs(explicit_mpi_same_states 1e-3
+  run_explicit.prm output/test_explicit_np1 1
+  run_explicit_np2.prm output/test_explicit_np2 2)
+set_tests_properties(cli.explicit_mpi_same_states PROPERTIES
+  ENVIRONMENT "COLUMNS=1-8,10-18")
+# Explicit against implicit on the same specimen: the end-of-stage stresses
+# match the implicit steps to 2e-3 (the lateral strain, the slowest mode
+# to settle, differs most).
+grainczm_compare_runs(explicit_matches_implicit 2e-3
+  run_small.prm output/test_run 1
+  run_explicit.prm output/test_explicit_np1 1)
+set_tests_properties(cli.explicit_matches_implicit PROPERTIES
+  ENVIRONMENT "COLUMNS=1-8,10-18"
+  RESOURCE_LOCK "output/test_run;output/test_explicit_np1")
+
+grainczm_expect_error(run_explicit_zero_velocity "Platen velocity \\(m/s\\) must be > 0"
+  run ${CMAKE_SOURCE_DIR}/tests/cli/run_explicit_zero_velocity.prm)

@@ -298,20 +298,20 @@ namespace grainczm
             columns.push_back(name);
           std::optional<Output::StatisticsTable> statistics;
           on_root(communicator, [&]() { statistics.emplace(out, columns); });
-          dealii::Timer                  timer;
-          Solvers::ExplicitDynamics<2>   solver(model, explicit_parameters);
+          dealii::Timer                timer;
+          Solvers::ExplicitDynamics<2> solver(model, explicit_parameters);
           log << "Explicit: " << solver.time_step_report() << "\n";
           const double increment = run.final_shortening / run.n_steps;
           for (unsigned int stage = 1; stage <= run.n_steps; ++stage)
             {
-              const auto   result = solver.run_stage(increment);
-              const auto  &u      = solver.displacement();
-              auto         row = common_row(stage, solver.platen_displacement(), u);
+              const auto  result = solver.run_stage(increment);
+              const auto &u      = solver.displacement();
+              auto row = common_row(stage, solver.platen_displacement(), u);
               const double external = model.external_work();
               const double balance =
                 external - (model.grain_energy(u) + model.interface_work() +
                             solver.kinetic_energy() + solver.damping_work());
-              const double top = model.top_reaction(),
+              const double top    = model.top_reaction(),
                            bottom = model.bottom_reaction();
               for (const double value :
                    {solver.time(),
@@ -319,7 +319,8 @@ namespace grainczm
                     solver.damping_work(),
                     external != 0 ? balance / external : 0.,
                     external != 0 ? solver.kinetic_energy() / external : 0.,
-                    top + bottom != 0 ? 2 * (top - bottom) / (top + bottom) : 0.,
+                    top + bottom != 0 ? 2 * (top - bottom) / (top + bottom) :
+                                        0.,
                     result.unbalanced_ratio,
                     static_cast<double>(solver.n_steps())})
                 row.push_back(value);
@@ -335,15 +336,20 @@ namespace grainczm
                   << "\n";
               log.flush();
               if (run.output_every > 0 && stage % run.output_every == 0)
-                snapshots.write(stage, solver.time(), model, data, u, *triangulation);
+                snapshots.write(
+                  stage, solver.time(), model, data, u, *triangulation);
             }
           log << "Done: " << run.n_steps << " stages, " << solver.n_steps()
               << " time steps in " << timer.wall_time() << " s ("
               << solver.n_steps() * model.n_dofs() / timer.wall_time()
               << " DoF steps/s); results in " << out.string() << "\n";
           if (run.output_every == 0 || run.n_steps % run.output_every != 0)
-            snapshots.write(run.n_steps, solver.time(), model, data,
-                            solver.displacement(), *triangulation);
+            snapshots.write(run.n_steps,
+                            solver.time(),
+                            model,
+                            data,
+                            solver.displacement(),
+                            *triangulation);
           return;
         }
 
@@ -355,9 +361,9 @@ namespace grainczm
       Model::VectorType  u = model.create_vector(), trial = u,
                         last_increment = u;
       double        last_step_size     = 0.;
-      double        displacement = 0;
-      const double  increment = run.final_shortening / run.n_steps;
-      unsigned int  step      = 0;
+      double        displacement       = 0;
+      const double  increment          = run.final_shortening / run.n_steps;
+      unsigned int  step               = 0;
       dealii::Timer timer;
       // Where the time goes, summed over the run (printed at its end).
       std::ostringstream  timing;

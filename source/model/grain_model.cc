@@ -813,13 +813,14 @@ namespace grainczm
       for (auto &node : contact_nodes)
         if (node.owned)
           {
-            node.trial_u = {{v[node.dof_x], v[node.dof_y]}};
+            node.trial_u     = {{v[node.dof_x], v[node.dof_y]}};
             node.trial_force = {{0., 0.}};
             if (node.normal_force > 0)
               {
                 node.trial_force[1] = (node.top ? -1. : 1.) * node.normal_force;
                 const double k      = contact_stiffness * node.weight;
-                node.trial_force[0] = -k * (node.trial_u[0] - node.trial_anchor);
+                node.trial_force[0] =
+                  -k * (node.trial_u[0] - node.trial_anchor);
               }
           }
       if (parameters.confining_stress > 0)
@@ -919,9 +920,9 @@ namespace grainczm
           }
       for (auto &entry : prescribed_work)
         {
-          boundary_work += 0.5 * (entry.committed_force + entry.trial_force) *
-                           (entry.trial_displacement -
-                            entry.committed_displacement);
+          boundary_work +=
+            0.5 * (entry.committed_force + entry.trial_force) *
+            (entry.trial_displacement - entry.committed_displacement);
           entry.committed_force        = entry.trial_force;
           entry.committed_displacement = entry.trial_displacement;
         }

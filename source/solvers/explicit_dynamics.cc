@@ -89,17 +89,17 @@ namespace grainczm
       prescribed_time_step      = prm.get_double("Time step (s)");
       time_step_update_interval = prm.get_integer("Time step update interval");
       const std::string name    = prm.get("Damping");
-      damping         = name == "viscous" ? Damping::viscous :
-                        name == "kinetic" ? Damping::kinetic :
-                        name == "none"    ? Damping::none :
-                                            Damping::local;
-      local_damping   = prm.get_double("Local damping coefficient");
-      viscous_damping = prm.get_double("Viscous damping (1/s)");
-      mass_scaling    = prm.get_double("Mass scaling");
-      platen_velocity = prm.get_double("Platen velocity (m/s)");
-      staged          = prm.get("Loading") == "staged";
-      unbalanced_tolerance = prm.get_double("Unbalanced force tolerance");
-      max_cycles           = prm.get_integer("Maximum cycles per stage");
+      damping                   = name == "viscous" ? Damping::viscous :
+                                  name == "kinetic" ? Damping::kinetic :
+                                  name == "none"    ? Damping::none :
+                                                      Damping::local;
+      local_damping             = prm.get_double("Local damping coefficient");
+      viscous_damping           = prm.get_double("Viscous damping (1/s)");
+      mass_scaling              = prm.get_double("Mass scaling");
+      platen_velocity           = prm.get_double("Platen velocity (m/s)");
+      staged                    = prm.get("Loading") == "staged";
+      unbalanced_tolerance      = prm.get_double("Unbalanced force tolerance");
+      max_cycles                = prm.get_integer("Maximum cycles per stage");
       prm.leave_subsection();
       if (!(time_step_safety > 0))
         throw InputError("Explicit/Time step safety factor must be > 0 "
@@ -142,7 +142,7 @@ namespace grainczm
     {
       model.assemble(u, true);
       const auto [full, grains] = model.max_frequency_squared(mass);
-      const double stable       = 2. / std::sqrt(full);
+      const double       stable = 2. / std::sqrt(full);
       std::ostringstream out;
       out << "stable limit 2/omega_max = " << stable << " s (omega_max from "
           << "the Gershgorin bound of M^-1 K); the grains alone would allow "
@@ -182,11 +182,11 @@ namespace grainczm
       // Forces at u_n; the history follows every step.
       model.assemble(u, false);
       model.commit();
-      const double *force = model.right_hand_side().trilinos_vector()[0];
-      const double *m     = mass.trilinos_vector()[0];
-      double       *v     = velocity.trilinos_vector()[0];
-      double       *x     = u.trilinos_vector()[0];
-      double        local[3] = {0, 0, 0}; // |F|, free DoFs, kinetic energy
+      const double *force      = model.right_hand_side().trilinos_vector()[0];
+      const double *m          = mass.trilinos_vector()[0];
+      double       *v          = velocity.trilinos_vector()[0];
+      double       *x          = u.trilinos_vector()[0];
+      double        local[3]   = {0, 0, 0}; // |F|, free DoFs, kinetic energy
       double        dissipated = 0;
       const double  alpha      = parameters.local_damping;
       for (unsigned int i = 0; i < free.size(); ++i)
@@ -220,8 +220,8 @@ namespace grainczm
       dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 3),
                                   model.get_communicator(),
                                   dealii::ArrayView<double>(global, 3));
-      damping_energy += dealii::Utilities::MPI::sum(dissipated,
-                                                    model.get_communicator());
+      damping_energy +=
+        dealii::Utilities::MPI::sum(dissipated, model.get_communicator());
       // Mean unbalanced force over the mean force the platens apply (in
       // equilibrium f_int vanishes at the free DoFs, so it cannot be the
       // scale).
@@ -234,7 +234,7 @@ namespace grainczm
           global[2] < last_kinetic)
         {
           damping_energy += global[2];
-          velocity = 0.;
+          velocity  = 0.;
           global[2] = 0.;
         }
       last_kinetic = global[2];
@@ -249,14 +249,19 @@ namespace grainczm
     StageResult
     ExplicitDynamics<dim>::run_stage(const double increment)
     {
-      StageResult  result;
-      const double distance = std::abs(increment);
-      // Whole steps at (about) the platen velocity, ending on the target.
+      StageResult result;
+      // Whole steps at (about) the platen velocity; if Delta t changed on
+      // the way the platen is put on the target at the end.
+      const double       target   = platen + increment;
+      const double       distance = std::abs(increment);
       const unsigned int n_moving = std::max(
         1., std::ceil(distance / (parameters.platen_velocity * dt) - 1e-9));
       const double speed = increment / (n_moving * dt);
       for (unsigned int s = 0; s < n_moving; ++s)
         step(speed);
+      platen = target;
+      model.set_platen_shortening(platen);
+      model.apply_boundary_values(u);
       result.moving_steps = n_moving;
       if (parameters.staged)
         while (result.cycling_steps < parameters.max_cycles)
@@ -270,7 +275,7 @@ namespace grainczm
       model.assemble(u, false);
       model.commit();
       result.unbalanced_ratio = last_ratio;
-      result.equilibrated = last_ratio < parameters.unbalanced_tolerance;
+      result.equilibrated     = last_ratio < parameters.unbalanced_tolerance;
       return result;
     }
 

@@ -18,6 +18,9 @@ run() { # prm output np
 }
 run "$3" "$4" "$5"
 run "$6" "$7" "$8"
-# The step column and the counts must agree exactly, the rest to tolerance.
-numdiff -q -s ', \n' -r "$tolerance" "$4/statistics.csv" "$7/statistics.csv" \
-  && echo "statistics agree to relative $tolerance: $(wc -l < "$4/statistics.csv") lines"
+# All columns, or those in $COLUMNS (cut -f syntax), to the tolerance.
+columns=${COLUMNS:-1-}
+cut -d, -f"$columns" "$4/statistics.csv" > "$4/compared.csv"
+cut -d, -f"$columns" "$7/statistics.csv" > "$7/compared.csv"
+numdiff -q -s ', \n' -r "$tolerance" "$4/compared.csv" "$7/compared.csv" &&
+  echo "statistics agree to relative $tolerance: $(wc -l < "$4/statistics.csv") lines"

@@ -331,8 +331,8 @@ namespace grainczm
           trial_displacement;
       };
       std::vector<PrescribedWork> prescribed_work;
-      MatrixType        grain_stiffness, system_matrix;
-      VectorType        rhs, internal_force, external_force;
+      MatrixType                  grain_stiffness, system_matrix;
+      VectorType                  rhs, internal_force, external_force;
       /// Interface and contact forces, written also to rows owned elsewhere.
       VectorType         point_forces;
       mutable VectorType u_ghost;

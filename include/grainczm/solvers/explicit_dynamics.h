@@ -27,14 +27,14 @@ namespace grainczm
         viscous, ///< mass proportional: -c m v
         kinetic, ///< velocities zeroed at each peak of the kinetic energy
         none
-      } damping                 = Damping::local;
-      double local_damping      = 0.8; ///< alpha [-]
-      double viscous_damping    = 0.;  ///< c [1/s]
-      double mass_scaling       = 1.;  ///< densities multiplied by [-]
-      double platen_velocity    = 0.02; ///< [m/s]
-      bool   staged             = true; ///< stop and cycle after each stage
-      double unbalanced_tolerance = 1e-5; ///< mean unbalanced-force ratio
-      unsigned int max_cycles     = 20000; ///< per stage, while stopped
+      } damping                    = Damping::local;
+      double       local_damping   = 0.8;  ///< alpha [-]
+      double       viscous_damping = 0.;   ///< c [1/s]
+      double       mass_scaling    = 1.;   ///< densities multiplied by [-]
+      double       platen_velocity = 0.02; ///< [m/s]
+      bool         staged          = true; ///< stop and cycle after each stage
+      double       unbalanced_tolerance = 1e-5; ///< mean unbalanced-force ratio
+      unsigned int max_cycles           = 20000; ///< per stage, while stopped
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -46,7 +46,7 @@ namespace grainczm
     struct StageResult
     {
       unsigned int moving_steps = 0, cycling_steps = 0;
-      bool         equilibrated = false; ///< ratio below the tolerance
+      bool         equilibrated     = false; ///< ratio below the tolerance
       double       unbalanced_ratio = 0.;
     };
 
@@ -108,7 +108,8 @@ namespace grainczm
       std::vector<bool>       free; ///< per local entry: not prescribed
       double        dt, current_time = 0, platen = 0, damping_energy = 0;
       double        last_ratio = 1., last_kinetic = 0.;
-      unsigned long steps = 0;
+      double        initial_frequency_squared = 0.;
+      unsigned long steps                     = 0;
       std::string   report;
     };
   } // namespace Solvers

@@ -1,0 +1,162 @@
+// The explicit solver against the same closed forms as the implicit one: the
+// patch moduli after staged loading to equilibrium, the work to pull two
+// blocks apart, the energy balance, and bad parameters.
+#include <deal.II/base/parameter_handler.h>
+
+#include <grainczm/base/exceptions.h>
+#include <grainczm/cohesive_law/softening_function.h>
+#include <grainczm/solvers/explicit_dynamics.h>
+
+#include "model_fixtures.h"
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+using namespace grainczm;
+using namespace grainczm::test_fixtures;
+
+namespace
+{
+  // Energy bookkeeping of an explicit run: external work against what went
+  // into the grains, the interfaces, the motion and the damping.
+  double
+  energy_balance_error(const Model::GrainModel<2>         &model,
+                       const Solvers::ExplicitDynamics<2> &solver)
+  {
+    const double external = model.external_work();
+    const double stored   = model.grain_energy(solver.displacement()) +
+                          model.interface_work() + solver.kinetic_energy() +
+                          solver.damping_work();
+    std::cout << "energy: external " << external << ", grains "
+              << model.grain_energy(solver.displacement()) << ", interfaces "
+              << model.interface_work() << ", kinetic "
+              << solver.kinetic_energy() << ", damping "
+              << solver.damping_work() << " J/m" << std::endl;
+    return std::abs(external - stored) / external;
+  }
+} // namespace
+
+TEST(Explicit, StiffInterfacesGivePlaneStrainModulus)
+{
+  // k_n a / E = 380 (100 times Table 3's stiffness): the interfaces add
+  // 0.2 % of the compliance. Stiffer ones would make omega_max / omega_min,
+  // and so the cycles to equilibrium, grow without changing the physics.
+  Specimen                    specimen(3, 4, 1e-3, rock(2.3e5 * 100));
+  Solvers::ExplicitParameters parameters;
+  parameters.unbalanced_tolerance = 1e-7;
+  parameters.max_cycles           = 500000;
+  Solvers::ExplicitDynamics<2> solver(*specimen.model, parameters);
+  const double                 strain = 1e-5;
+  const auto result = solver.run_stage(strain * specimen.model->height());
+  ASSERT_TRUE(result.equilibrated)
+    << "ratio " << result.unbalanced_ratio << "; " << solver.time_step_report();
+  const double stress =
+    specimen.model->top_reaction() / specimen.model->width();
+  std::cout << "explicit: E_eff / E' - 1 = " << stress / strain / E_plane - 1
+            << " after " << result.moving_steps << " + " << result.cycling_steps
+            << " steps; " << solver.time_step_report() << std::endl;
+  EXPECT_NEAR(stress / strain, E_plane, 0.005 * E_plane);
+
+  // The implicit solver on the same specimen: the same modulus.
+  Specimen implicit(3, 4, 1e-3, rock(2.3e5 * 100));
+  implicit.step_to(strain * implicit.model->height());
+  const double implicit_stress =
+    implicit.model->top_reaction() / implicit.model->width();
+  std::cout << "explicit / implicit modulus - 1 = "
+            << stress / implicit_stress - 1 << std::endl;
+  EXPECT_NEAR(stress, implicit_stress, 0.005 * implicit_stress);
+}
+
+TEST(Explicit, SquareGrainsAddInterfaceComplianceInSeries)
+{
+  const double                k_n = 2.3e14, a = 1e-3;
+  Specimen                    specimen(3, 5, a, rock(k_n * 1e-9));
+  Solvers::ExplicitParameters parameters;
+  parameters.unbalanced_tolerance = 1e-7;
+  Solvers::ExplicitDynamics<2> solver(*specimen.model, parameters);
+  const double                 strain = 1e-5;
+  ASSERT_TRUE(solver.run_stage(strain * specimen.model->height()).equilibrated);
+  const double stress =
+    specimen.model->top_reaction() / specimen.model->width();
+  const double expected = 1. / (1. / E_plane + 4. / 5. / (k_n * a));
+  std::cout << "explicit: E_eff = " << stress / strain << ", series formula "
+            << expected << std::endl;
+  EXPECT_NEAR(stress / strain, expected, 0.005 * expected);
+  EXPECT_LT(energy_balance_error(*specimen.model, solver), 0.01);
+}
+
+TEST(Explicit, PullingTwoBlocksApartCostsTheLawsWork)
+{
+  const double f_t = 10e6, k_n = 2.3e14;
+  Specimen     specimen(1,
+                    2,
+                    1e-3,
+                    rock(k_n * 1e-9, f_t * 1e-6),
+                    Model::ModelParameters::PlatenCondition::bonded);
+  const auto   properties = specimen.materials.interface_properties(1);
+  const double u_res =
+    properties.peak_opening() + properties.mode_I_softening_length();
+  const double end = 1.2 * u_res + 2 * f_t / E * specimen.model->height();
+  // Slow enough that the release of the blocks' elastic energy after the
+  // peak is quasi-static: the damping takes little.
+  Solvers::ExplicitParameters parameters;
+  parameters.platen_velocity = 0.002;
+  Solvers::ExplicitDynamics<2> solver(*specimen.model, parameters);
+  const unsigned int           n_stages = 50;
+  for (unsigned int stage = 0; stage < n_stages; ++stage)
+    solver.run_stage(-end / n_stages);
+  const double law_work = (std::exp(2.) - 2 * std::exp(1.)) * f_t * f_t / k_n +
+                          CohesiveLaw::SofteningFunction::integral * f_t *
+                            properties.mode_I_softening_length();
+  const double expected = law_work * specimen.model->width();
+  const double platen   = specimen.model->external_work();
+  std::cout << "explicit: platen work " << platen << " J/m, interface work "
+            << specimen.model->interface_work() << " J/m, damping "
+            << solver.damping_work() << " J/m, law's work x length " << expected
+            << " J/m, " << solver.n_steps() << " steps" << std::endl;
+  EXPECT_NEAR(platen, expected, 0.02 * expected);
+  EXPECT_NEAR(specimen.model->interface_work(), expected, 0.02 * expected);
+  EXPECT_LT(energy_balance_error(*specimen.model, solver), 0.01);
+}
+
+TEST(Explicit, BadParametersAreNamed)
+{
+  const auto message = [](const std::string &entry, const std::string &value) {
+    dealii::ParameterHandler prm;
+    Solvers::ExplicitParameters::declare_parameters(prm);
+    prm.enter_subsection("Explicit");
+    prm.set(entry, value);
+    prm.leave_subsection();
+    Solvers::ExplicitParameters parameters;
+    try
+      {
+        parameters.parse_parameters(prm);
+      }
+    catch (const InputError &error)
+      {
+        return std::string(error.what());
+      }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("Platen velocity (m/s)", "0").find("Platen velocity"),
+            std::string::npos);
+  EXPECT_NE(message("Unbalanced force tolerance", "0")
+              .find("Unbalanced force tolerance must be > 0"),
+            std::string::npos);
+
+  // A prescribed time step above the stable limit.
+  Specimen                    specimen(2, 2, 1e-3, rock(2.3e5));
+  Solvers::ExplicitParameters parameters;
+  parameters.prescribed_time_step = 1e-3;
+  try
+    {
+      Solvers::ExplicitDynamics<2> solver(*specimen.model, parameters);
+      FAIL() << "a time step of 1 ms was accepted";
+    }
+  catch (const InputError &error)
+    {
+      EXPECT_NE(std::string(error.what()).find("above the stable limit"),
+                std::string::npos)
+        << error.what();
+    }
+}
