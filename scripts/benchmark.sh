@@ -15,3 +15,24 @@ for f in 2 1.4 1; do
   /usr/bin/time -f "  wall %e s, peak memory %M KB" ./build/grainczm mesh \
     prm/benchmarks/mesh_ucs_factor_$f.prm 2>&1 | grep -E "^Grain structure|^Mesh:|quality|^Time|wall"
 done
+
+# The rest runs on 1 and 2 processes (Open MPI wants to be told when it runs
+# as root, as in containers).
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+for np in 1 2; do
+  echo
+  echo "implicit, default UCS, 3 elastic steps, GMRES + AMG, $np process(es)"
+  mpirun --oversubscribe -np $np ./build/grainczm run prm/benchmarks/run_ucs_elastic_amg.prm |
+    grep -E "^Model|^step|^Done|assembly|linear solve"
+done
+echo
+echo "implicit, default UCS, MUMPS, 1 process"
+./build/grainczm run prm/benchmarks/run_ucs_elastic.prm | grep -E "^step|^Done|assembly|linear solve"
+for f in 2 1.4 1; do
+  for np in 1 2; do
+    echo
+    echo "explicit, UCS grain size factor $f, $np process(es)"
+    mpirun --oversubscribe -np $np ./build/grainczm run prm/benchmarks/explicit_ucs_factor_$f.prm |
+      grep -E "^Model|^Explicit|^Done"
+  done
+done

@@ -432,10 +432,33 @@ namespace grainczm
       rhs.reinit(external_force);
       internal_force.reinit(external_force);
       point_forces.reinit(owned_dofs, ghost_dofs, communicator, true);
+      force_ghost.reinit(owned_dofs, ghost_dofs, communicator);
       u_ghost.reinit(owned_dofs, ghost_dofs, communicator);
       ghost_importer =
         std::make_unique<Epetra_Import>(u_ghost.trilinos_vector().Map(),
                                         rhs.trilinos_vector().Map());
+      // Local indices into the ghosted layout, looked up once: the
+      // assembly then reads u and writes forces by plain array access.
+      const Epetra_BlockMap &map = u_ghost.trilinos_vector().Map();
+      const auto             lid = [&map](const types::global_dof_index dof) {
+        const int index = map.LID(static_cast<int>(dof));
+        AssertThrow(index >= 0, ExcInternalError());
+        return index;
+      };
+      for (auto &point : points)
+        if (point.owned)
+          for (unsigned int k = 0; k < point.n_pairs; ++k)
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                point.ghost_a[k][c] = lid(point.dofs_a[k][c]);
+                point.ghost_b[k][c] = lid(point.dofs_b[k][c]);
+              }
+      for (auto &node : contact_nodes)
+        if (node.owned)
+          {
+            node.ghost_x = lid(node.dof_x);
+            node.ghost_y = lid(node.dof_y);
+          }
     }
 
     template <int dim>
@@ -685,12 +708,16 @@ namespace grainczm
     void
     GrainModel<dim>::assemble(const VectorType &u, const bool with_tangent)
     {
-      const VectorType &v = ghosted(u);
+      ghosted(u); // imports into u_ghost, read below by local index
       // Grains: linear, K_grains u.
       grain_stiffness.vmult(internal_force, u);
       if (with_tangent)
         system_matrix.copy_from(grain_stiffness);
-      point_forces = 0.;
+      // Interface and contact forces go into the ghosted layout (rows owned
+      // elsewhere included) and are added to the owners below.
+      force_ghost.trilinos_vector().PutScalar(0.);
+      const double *v_local = u_ghost.trilinos_vector()[0];
+      double       *f_local = force_ghost.trilinos_vector()[0];
 
       // Interfaces: the law at every point this process evaluates, the jump
       // in the local frame.
@@ -698,7 +725,6 @@ namespace grainczm
         2 * dim * InterfacePoint<dim>::max_pairs;
       FullMatrix<double>                   point_matrix;
       std::vector<types::global_dof_index> local;
-      std::vector<double>                  local_force;
       for (auto &point : points)
         {
           if (!point.owned)
@@ -706,8 +732,8 @@ namespace grainczm
           Tensor<1, dim> global_jump;
           for (unsigned int k = 0; k < point.n_pairs; ++k)
             for (unsigned int c = 0; c < dim; ++c)
-              global_jump[c] += point.shape[k] *
-                                (v[point.dofs_b[k][c]] - v[point.dofs_a[k][c]]);
+              global_jump[c] += point.shape[k] * (v_local[point.ghost_b[k][c]] -
+                                                  v_local[point.ghost_a[k][c]]);
           const Tensor<1, dim> jump = point.rotation * global_jump;
           // The tangent only when it is assembled: traction() is several
           // times cheaper than evaluate() (line-search residuals).
@@ -726,7 +752,6 @@ namespace grainczm
           // sign -1 on a, +1 on b (the jump is b - a).
           const unsigned int n = 2 * dim * point.n_pairs;
           local.resize(n);
-          local_force.resize(n);
           std::array<double, max_dofs> factor{};
           for (unsigned int k = 0; k < point.n_pairs; ++k)
             for (unsigned int side = 0; side < 2; ++side)
@@ -735,10 +760,11 @@ namespace grainczm
                   const unsigned int i = (2 * k + side) * dim + c;
                   local[i] =
                     side == 0 ? point.dofs_a[k][c] : point.dofs_b[k][c];
-                  factor[i]      = (side == 0 ? -1. : 1.) * point.shape[k];
-                  local_force[i] = factor[i] * force[c];
+                  factor[i] = (side == 0 ? -1. : 1.) * point.shape[k];
+                  f_local[side == 0 ? point.ghost_a[k][c] :
+                                      point.ghost_b[k][c]] +=
+                    factor[i] * force[c];
                 }
-          point_forces.add(local, local_force);
           if (with_tangent)
             {
               const Tensor<2, dim> k = point.weight *
@@ -763,7 +789,7 @@ namespace grainczm
           // absolute positions: y0 + u_y would lose u_y's last digits.
           const double gap = node.top ? (top_y - node.y0) - current_shortening :
                                         node.y0 - bottom_y;
-          const double u_x = v[node.dof_x], u_y = v[node.dof_y];
+          const double u_x = v_local[node.ghost_x], u_y = v_local[node.ghost_y];
           const double penetration = (node.top ? u_y : -u_y) - gap;
           const double k           = contact_stiffness * node.weight;
           node.normal_force        = 0.;
@@ -772,7 +798,7 @@ namespace grainczm
             continue; // open: no force, the friction spring follows the node
           node.normal_force        = k * penetration;
           const double normal_sign = node.top ? -1. : 1.; // F_y direction
-          point_forces(node.dof_y) -= normal_sign * node.normal_force;
+          f_local[node.ghost_y] -= normal_sign * node.normal_force;
           const double slip_trial = u_x - node.committed_anchor;
           double       tangential = -k * slip_trial;
           const double limit   = parameters.platen_friction * node.normal_force;
@@ -781,7 +807,7 @@ namespace grainczm
             tangential = (tangential > 0 ? limit : -limit);
           node.trial_anchor =
             sliding ? u_x + tangential / k : node.committed_anchor;
-          point_forces(node.dof_x) -= tangential;
+          f_local[node.ghost_x] -= tangential;
           if (with_tangent)
             {
               // d(penetration)/d(u_y) = +1 on top, -1 at the bottom.
@@ -796,10 +822,14 @@ namespace grainczm
                                     parameters.platen_friction * k * dp);
             }
         }
-      point_forces.compress(VectorOperation::add);
-      internal_force.trilinos_vector().Update(1.,
-                                              point_forces.trilinos_vector(),
-                                              1.);
+      // The reverse of the ghost import, adding the owned entries too.
+      {
+        const int error =
+          internal_force.trilinos_vector().Export(force_ghost.trilinos_vector(),
+                                                  *ghost_importer,
+                                                  Epetra_AddLocalAlso);
+        AssertThrow(error == 0, ExcTrilinosError(error));
+      }
 
       // What the supports and platens do on the specimen, for its external
       // work: the reactions on the prescribed DoFs (f_int - f_ext there)
@@ -813,7 +843,7 @@ namespace grainczm
       for (auto &node : contact_nodes)
         if (node.owned)
           {
-            node.trial_u     = {{v[node.dof_x], v[node.dof_y]}};
+            node.trial_u     = {{v_local[node.ghost_x], v_local[node.ghost_y]}};
             node.trial_force = {{0., 0.}};
             if (node.normal_force > 0)
               {

@@ -94,6 +94,8 @@ namespace grainczm
       std::array<double, max_pairs> shape;
       /// Whether this process evaluates the point (it owns dofs_a[0][0]).
       bool owned;
+      /// Local indices of dofs_a/b in the ghosted vectors (owned points).
+      std::array<std::array<int, dim>, max_pairs> ghost_a, ghost_b;
       /// Rows: normal (from grain a to grain b), tangent(s).
       dealii::Tensor<2, dim>    rotation;
       double                    weight;   ///< tributary length [m]
@@ -113,8 +115,9 @@ namespace grainczm
       bool                            top;    ///< which platen it meets
       /// Stick anchor of the friction spring (u_x where it sticks) [m].
       double committed_anchor = 0., trial_anchor = 0.;
-      double normal_force = 0.; ///< trial, compression positive [N/m]
-      bool   owned;             ///< this process owns its DoFs
+      double normal_force = 0.;          ///< trial, compression positive [N/m]
+      bool   owned;                      ///< this process owns its DoFs
+      int    ghost_x = -1, ghost_y = -1; ///< local indices, ghosted layout
       /// Displacement and contact force on the specimen (x, y), for the
       /// external work.
       std::array<double, 2> committed_u{}, trial_u{}, committed_force{},
@@ -336,6 +339,8 @@ namespace grainczm
       /// Interface and contact forces, written also to rows owned elsewhere.
       VectorType         point_forces;
       mutable VectorType u_ghost;
+      /// Interface and contact forces in the ghosted layout.
+      VectorType force_ghost;
       /// Built once: deal.II's vector assignment would build one per import.
       std::unique_ptr<Epetra_Import>     ghost_importer;
       std::vector<CohesiveLaw::Law<dim>> laws;
