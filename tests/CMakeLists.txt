@@ -110,7 +110,7 @@ grainczm_compare_runs(explicit_mpi_same_states 1e-3
   run_explicit.prm output/test_explicit_np1 1
   run_explicit_np2.prm output/test_explicit_np2 2)
 set_tests_properties(cli.explicit_mpi_same_states PROPERTIES
-  ENVIRONMENT "COLUMNS=1-8,10-18")
+  ENVIRONMENT "COLUMNS=1-8,10-20")
 # Explicit against implicit on the same specimen: the end-of-stage stresses
 # match the implicit steps to 2e-3 (the lateral strain, the slowest mode
 # to settle, differs most).
@@ -118,8 +118,16 @@ grainczm_compare_runs(explicit_matches_implicit 2e-3
   run_small.prm output/test_run 1
   run_explicit.prm output/test_explicit_np1 1)
 set_tests_properties(cli.explicit_matches_implicit PROPERTIES
-  ENVIRONMENT "COLUMNS=1-8,10-18"
+  ENVIRONMENT "COLUMNS=1-8,10-20"
   RESOURCE_LOCK "output/test_run;output/test_explicit_np1")
 
 grainczm_expect_error(run_explicit_zero_velocity "Platen velocity \\(m/s\\) must be > 0"
   run ${CMAKE_SOURCE_DIR}/tests/cli/run_explicit_zero_velocity.prm)
+
+# Triangles (P1 grains) against quadrilaterals on the same grain structure:
+# the axial stress of each step within 1 % (different meshes).
+grainczm_compare_runs(triangles_match_quadrilaterals 1e-2
+  run_small.prm output/test_run 1
+  run_triangles.prm output/test_run_triangles 1)
+set_tests_properties(cli.triangles_match_quadrilaterals PROPERTIES
+  ENVIRONMENT "COLUMNS=1-3,7,8" RESOURCE_LOCK output/test_run)

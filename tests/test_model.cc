@@ -1,6 +1,7 @@
 // The finite-element model against closed forms: patch tests of the
 // effective modulus, Newton's quadratic convergence, and the work to pull two
 // blocks apart across one cohesive interface.
+#include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
 
 #include <grainczm/base/exceptions.h>
@@ -321,5 +322,54 @@ TEST(Model, PlatensMustTouchTheSpecimen)
     {
       EXPECT_NE(std::string(error.what()).find("platens do not touch"),
                 std::string::npos);
+    }
+}
+
+TEST(Model, TrianglesGivePlaneStrainModulus)
+{
+  // The same square grains split into triangles (linear P1 elements): a
+  // homogeneous strain is exact on them too.
+  dealii::Triangulation<2> quads, triangles;
+  square_grains(3, 4, 1e-3, 2, quads);
+  dealii::GridGenerator::convert_hypercube_to_simplex_mesh(quads, triangles);
+  const auto materials = rock(2.3e5 * 1e4);
+  const auto data =
+    Mesh::analyse_grain_mesh(triangles, materials, "triangle test mesh");
+  Model::ModelParameters parameters;
+  parameters.plane_stress = false;
+  parameters.platen_condition =
+    Model::ModelParameters::PlatenCondition::frictionless;
+  Model::GrainModel<2> model(triangles, data, materials, parameters);
+  Model::VectorType    u      = model.create_vector();
+  const double         strain = 1e-5;
+  model.set_platen_shortening(strain * model.height());
+  ASSERT_TRUE(
+    Solvers::newton_step(model, u, newton_parameters(1e-10, 30)).converged);
+  const double stress = model.top_reaction() / model.width();
+  std::cout << "triangles: " << triangles.n_active_cells() << " cells, "
+            << data.interfaces.size()
+            << " interface segments, E_eff / E' - 1 = "
+            << stress / strain / E_plane - 1 << std::endl;
+  EXPECT_NEAR(stress / strain, E_plane, 0.005 * E_plane);
+}
+
+TEST(Model, MaterialIdWithoutMaterialIsNamed)
+{
+  dealii::Triangulation<2> triangulation;
+  square_grains(2, 2, 1e-3, 1, triangulation);
+  triangulation.begin_active()->set_material_id(3);
+  const auto materials = rock(2.3e5);
+  // Caught where the mesh is analysed (and again by the model, which can
+  // be given a triangulation from elsewhere).
+  try
+    {
+      Mesh::analyse_grain_mesh(triangulation, materials, "mesh");
+      FAIL() << "material id 3 was accepted";
+    }
+  catch (const InputError &error)
+    {
+      EXPECT_NE(std::string(error.what()).find("has material id 3"),
+                std::string::npos)
+        << error.what();
     }
 }

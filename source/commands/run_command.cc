@@ -255,7 +255,9 @@ namespace grainczm
                                           "bottom_reaction_N_per_m",
                                           "external_work_J_per_m",
                                           "grain_energy_J_per_m",
-                                          "interface_work_J_per_m"};
+                                          "interface_work_J_per_m",
+                                          "elastic_energy_J_per_m",
+                                          "dissipated_energy_J_per_m"};
       for (unsigned int s = 0; s < CohesiveLaw::n_crack_states; ++s)
         {
           std::string name =
@@ -279,7 +281,11 @@ namespace grainczm
                                        model.bottom_reaction(),
                                        model.external_work(),
                                        model.grain_energy(u),
-                                       model.interface_work()};
+                                       model.interface_work(),
+                                       model.grain_energy(u) +
+                                         model.interface_elastic_energy(),
+                                       model.interface_work() -
+                                         model.interface_elastic_energy()};
         for (const unsigned int count : model.crack_state_counts())
           row.push_back(count);
         return row;

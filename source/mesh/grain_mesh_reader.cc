@@ -117,6 +117,13 @@ namespace grainczm
     {
       GrainMeshData      data;
       const unsigned int n_cells = triangulation.n_active_cells();
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->material_id() >= materials.n_minerals())
+          throw InputError(
+            name + ": cell " + std::to_string(cell->active_cell_index()) +
+            " has material id " + std::to_string(cell->material_id()) +
+            ", but the material file defines minerals 0.." +
+            std::to_string(materials.n_minerals() - 1) + " only.");
 
       // Grains: cells connected through shared vertices.
       std::vector<unsigned int> parent(n_cells);

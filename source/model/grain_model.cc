@@ -4,7 +4,9 @@
 #include <deal.II/distributed/tria_base.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_simplex_p.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_fe.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
@@ -123,7 +125,7 @@ namespace grainczm
         , materials(materials)
         , parameters(parameters)
         , communicator(communicator_of(triangulation))
-        , fe(FE_Q<dim>(1), dim)
+        , simplex(!triangulation.all_reference_cells_are_hyper_cube())
         , dof_handler(triangulation)
         , committed_interface_work(0.)
         , boundary_work(0.)
@@ -137,12 +139,24 @@ namespace grainczm
             " has material id " + std::to_string(cell->material_id()) +
             ", but the material file defines minerals 0.." +
             std::to_string(materials.n_minerals() - 1) + " only.");
-      for (const auto &cell : triangulation.active_cell_iterators())
-        if (cell->n_vertices() != GeometryInfo<dim>::vertices_per_cell)
-          throw InputError(
-            "The model needs quadrilateral cells (Mesh/Element type = "
-            "quadrilateral): grainczm meshes and reads triangles, but "
-            "the model has no simplex element yet.");
+      // Linear elements either way: bilinear quadrilaterals or linear
+      // triangles (P1), with their mapping and a quadrature exact for the
+      // stiffness and the consistent mass.
+      if (simplex && !triangulation.all_reference_cells_are_simplex())
+        throw InputError("The mesh mixes quadrilaterals and triangles; the "
+                         "model takes one kind (Mesh/Element type).");
+      if (simplex)
+        {
+          fe      = std::make_unique<FESystem<dim>>(FE_SimplexP<dim>(1), dim);
+          mapping = std::make_unique<MappingFE<dim>>(FE_SimplexP<dim>(1));
+          cell_quadrature = std::make_unique<QGaussSimplex<dim>>(2);
+        }
+      else
+        {
+          fe              = std::make_unique<FESystem<dim>>(FE_Q<dim>(1), dim);
+          mapping         = std::make_unique<MappingQ1<dim>>();
+          cell_quadrature = std::make_unique<QGauss<dim>>(2);
+        }
       for (unsigned int id = 1; id <= materials.n_interface_types(); ++id)
         laws.emplace_back(materials.interface_properties(id));
       setup_dofs();
@@ -164,7 +178,7 @@ namespace grainczm
     {
       // On a parallel::shared::Triangulation deal.II numbers the DoFs so
       // that each process owns a contiguous range.
-      dof_handler.distribute_dofs(fe);
+      dof_handler.distribute_dofs(*fe);
       owned_dofs = dof_handler.locally_owned_dofs();
       // The specimen's extent and the DoFs on its outer sides.
       bottom_y = left_x = 1e300;
@@ -478,11 +492,12 @@ namespace grainczm
     void
     GrainModel<dim>::assemble_grain_stiffness()
     {
-      const QGauss<dim>                    quadrature(2);
-      FEValues<dim>                        fe_values(fe,
+      const Quadrature<dim>               &quadrature = *cell_quadrature;
+      FEValues<dim>                        fe_values(*mapping,
+                              *fe,
                               quadrature,
                               update_gradients | update_JxW_values);
-      const unsigned int                   n = fe.n_dofs_per_cell();
+      const unsigned int                   n = fe->n_dofs_per_cell();
       FullMatrix<double>                   cell_matrix(n, n);
       std::vector<types::global_dof_index> dofs(n);
       const FEValuesExtractors::Vector     displacement(0);
@@ -526,6 +541,13 @@ namespace grainczm
     GrainModel<dim>::n_dofs() const
     {
       return dof_handler.n_dofs();
+    }
+
+    template <int dim>
+    const Mapping<dim> &
+    GrainModel<dim>::get_mapping() const
+    {
+      return *mapping;
     }
 
     template <int dim>
@@ -929,10 +951,12 @@ namespace grainczm
       for (auto &point : points)
         if (point.owned)
           {
-            committed_interface_work +=
+            const double work =
               point.weight * 0.5 *
               ((point.committed_traction + point.trial_traction) *
                (point.trial_jump - point.committed_jump));
+            committed_interface_work += work;
+            point.work += work;
             point.committed          = point.trial;
             point.committed_jump     = point.trial_jump;
             point.committed_traction = point.trial_traction;
@@ -961,6 +985,20 @@ namespace grainczm
 
     template <int dim>
     double
+    GrainModel<dim>::interface_elastic_energy() const
+    {
+      double local = 0;
+      for (const auto &point : points)
+        if (point.owned)
+          local += point.committed.max_damage > 0 ?
+                     0.5 * point.weight *
+                       (point.committed_traction * point.committed_jump) :
+                     point.work;
+      return sum(local);
+    }
+
+    template <int dim>
+    double
     GrainModel<dim>::external_work() const
     {
       return sum(boundary_work) + committed_confinement_work;
@@ -971,13 +1009,14 @@ namespace grainczm
     GrainModel<dim>::lumped_mass(const double mass_scaling) const
     {
       // Row sums of the consistent mass matrix: for bilinear quadrilaterals
-      // each node gets a positive share (a quarter of a parallelogram).
+      // and linear triangles each node gets a positive share.
       VectorType                           mass(point_forces);
-      const QGauss<dim>                    quadrature(2);
-      FEValues<dim>                        fe_values(fe,
+      const Quadrature<dim>               &quadrature = *cell_quadrature;
+      FEValues<dim>                        fe_values(*mapping,
+                              *fe,
                               quadrature,
                               update_values | update_JxW_values);
-      const unsigned int                   n = fe.n_dofs_per_cell();
+      const unsigned int                   n = fe->n_dofs_per_cell();
       std::vector<types::global_dof_index> dofs(n);
       std::vector<double>                  cell_mass(n);
       mass = 0.;
@@ -1230,16 +1269,15 @@ namespace grainczm
     SymmetricTensor<2, dim>
     GrainModel<dim>::stress_at(const VectorType &u, const Point<dim> &p) const
     {
-      const VectorType    &v = ghosted(u);
-      const MappingQ1<dim> mapping;
-      const auto           found =
-        GridTools::find_active_cell_around_point(mapping, dof_handler, p);
+      const VectorType &v = ghosted(u);
+      const auto        found =
+        GridTools::find_active_cell_around_point(*mapping, dof_handler, p);
       // The cell's owner evaluates, the others add zero.
       SymmetricTensor<2, dim> stress;
       if (found.first->is_locally_owned())
         {
           const Quadrature<dim> quadrature(found.second);
-          FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients);
+          FEValues<dim> fe_values(*mapping, *fe, quadrature, update_gradients);
           fe_values.reinit(found.first);
           std::vector<SymmetricTensor<2, dim>> strain(1);
           fe_values[FEValuesExtractors::Vector(0)]
@@ -1272,8 +1310,9 @@ namespace grainczm
       xx.reinit(triangulation.n_active_cells());
       yy.reinit(triangulation.n_active_cells());
       xy.reinit(triangulation.n_active_cells());
-      const QGauss<dim>                    quadrature(2);
-      FEValues<dim>                        fe_values(fe,
+      const Quadrature<dim>               &quadrature = *cell_quadrature;
+      FEValues<dim>                        fe_values(*mapping,
+                              *fe,
                               quadrature,
                               update_gradients | update_JxW_values);
       std::vector<SymmetricTensor<2, dim>> strain(quadrature.size());

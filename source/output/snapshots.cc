@@ -90,7 +90,7 @@ namespace grainczm
       data_out.add_data_vector(xx, "stress_xx");
       data_out.add_data_vector(yy, "stress_yy");
       data_out.add_data_vector(xy, "stress_xy");
-      data_out.build_patches();
+      data_out.build_patches(model.get_mapping());
       const std::string grains_file = data_out.write_vtu_with_pvtu_record(
         directory.string() + "/", "solution", step, communicator, 4);
 

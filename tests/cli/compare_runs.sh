@@ -22,5 +22,9 @@ run "$6" "$7" "$8"
 columns=${COLUMNS:-1-}
 cut -d, -f"$columns" "$4/statistics.csv" > "$4/compared.csv"
 cut -d, -f"$columns" "$7/statistics.csv" > "$7/compared.csv"
-numdiff -q -s ', \n' -r "$tolerance" "$4/compared.csv" "$7/compared.csv" &&
+# A number also counts as equal when it differs by less than $ABSOLUTE
+# (default 1e-13): quantities that are zero up to round-off (the dissipated
+# energy before any damage) have no relative accuracy.
+numdiff -q -s ', \n' -r "$tolerance" -a "${ABSOLUTE:-1e-13}" \
+  "$4/compared.csv" "$7/compared.csv" &&
   echo "statistics agree to relative $tolerance: $(wc -l < "$4/statistics.csv") lines"

@@ -4,10 +4,12 @@
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/quadrature.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -104,6 +106,7 @@ namespace grainczm
       CohesiveLaw::History<dim> committed, trial;
       dealii::Tensor<1, dim>    committed_jump, trial_jump;
       dealii::Tensor<1, dim>    committed_traction, trial_traction;
+      double                    work = 0.; ///< done on it so far [J/m]
     };
 
     /// A specimen node that a rigid platen can touch (node-to-plane).
@@ -138,6 +141,10 @@ namespace grainczm
 
       MPI_Comm
       get_communicator() const;
+
+      /// The mapping of the element (Q1 or P1), for output and point search.
+      const dealii::Mapping<dim> &
+      get_mapping() const;
 
       /// A zero vector with this process's DoFs (the layout of u).
       VectorType
@@ -231,6 +238,13 @@ namespace grainczm
       double
       interface_work() const;
 
+      /// Energy the interfaces would give back on unloading (committed): an
+      /// intact point is reversible, so all the work done on it; a damaged
+      /// one unloads along its secant, 1/2 w t . delta [J/m].
+      /// interface_work() minus this is the dissipated energy.
+      double
+      interface_elastic_energy() const;
+
       /// Work done on the specimen so far (committed) by the platens and
       /// supports (reactions or contact forces times the displacements of
       /// the nodes they act on) and by the confinement [J/m]. Contact
@@ -315,8 +329,11 @@ namespace grainczm
       ModelParameters                   parameters;
       MPI_Comm                          communicator;
 
-      dealii::FESystem<dim>   fe;
-      dealii::DoFHandler<dim> dof_handler;
+      bool                                     simplex; ///< triangles
+      std::unique_ptr<dealii::FESystem<dim>>   fe;
+      std::unique_ptr<dealii::Mapping<dim>>    mapping;
+      std::unique_ptr<dealii::Quadrature<dim>> cell_quadrature;
+      dealii::DoFHandler<dim>                  dof_handler;
       /// The DoFs this process owns, and those it reads (owned, those of
       /// its cells, and the partner nodes of its interface points).
       dealii::IndexSet owned_dofs, ghost_dofs;
