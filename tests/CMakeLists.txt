@@ -131,3 +131,12 @@ grainczm_compare_runs(triangles_match_quadrilaterals 1e-2
   run_triangles.prm output/test_run_triangles 1)
 set_tests_properties(cli.triangles_match_quadrilaterals PROPERTIES
   ENVIRONMENT "COLUMNS=1-3,7,8" RESOURCE_LOCK output/test_run)
+
+# Both solvers on a 50-grain specimen into grain-boundary cracking: axial
+# stress, both reactions and the interface points in every crack state at
+# each of the 30 steps/stages within 2e-3.
+grainczm_compare_runs(explicit_matches_implicit_cracking 2e-3
+  run_50_grains.prm output/test_50_grains_implicit 1
+  run_50_grains_explicit.prm output/test_50_grains_explicit 1)
+set_tests_properties(cli.explicit_matches_implicit_cracking PROPERTIES
+  ENVIRONMENT "COLUMNS=1-3,7,8,14-20")
