@@ -140,3 +140,19 @@ grainczm_compare_runs(explicit_matches_implicit_cracking 2e-3
   run_50_grains_explicit.prm output/test_50_grains_explicit 1)
 set_tests_properties(cli.explicit_matches_implicit_cracking PROPERTIES
   ENVIRONMENT "COLUMNS=1-3,7,8,14-20")
+
+# Snap-back under displacement control (issue 6's bar): the run stops just
+# at the peak (f_t = 23.4 MPa of the quartz-biotite interface) with a
+# message naming the cause, and keeps every accepted step.
+add_test(NAME cli.snapback_bar_mesh
+  COMMAND gmsh -2 -format msh41 ${CMAKE_SOURCE_DIR}/tests/cli/snapback_bar.geo
+          -o output/test_snapback/snapback_bar.msh
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.snapback_bar_mesh PROPERTIES FIXTURES_SETUP snapback_bar)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/output/test_snapback)
+add_test(NAME cli.displacement_control_stops_at_snap_back
+  COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_snapback_bar.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.displacement_control_stops_at_snap_back PROPERTIES
+  FIXTURES_REQUIRED snapback_bar
+  PASS_REGULAR_EXPRESSION "axial stress +-23\\.[1-4][0-9]* MPa  Newton [0-9]+\nstep [0-9]+: Newton did not converge.*Stopped at platen displacement .*snap-back.*Every accepted step is in statistics.csv")
