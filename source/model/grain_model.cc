@@ -445,7 +445,6 @@ namespace grainczm
       // entry (and communicating) every time.
       rhs.reinit(external_force);
       internal_force.reinit(external_force);
-      point_forces.reinit(owned_dofs, ghost_dofs, communicator, true);
       force_ghost.reinit(owned_dofs, ghost_dofs, communicator);
       u_ghost.reinit(owned_dofs, ghost_dofs, communicator);
       ghost_importer =
@@ -938,13 +937,6 @@ namespace grainczm
     }
 
     template <int dim>
-    const VectorType &
-    GrainModel<dim>::internal_forces() const
-    {
-      return internal_force;
-    }
-
-    template <int dim>
     void
     GrainModel<dim>::commit()
     {
@@ -1010,7 +1002,8 @@ namespace grainczm
     {
       // Row sums of the consistent mass matrix: for bilinear quadrilaterals
       // and linear triangles each node gets a positive share.
-      VectorType                           mass(point_forces);
+      VectorType mass; // writable into the rows owned elsewhere
+      mass.reinit(owned_dofs, ghost_dofs, communicator, true);
       const Quadrature<dim>               &quadrature = *cell_quadrature;
       FEValues<dim>                        fe_values(*mapping,
                               *fe,

@@ -192,9 +192,6 @@ namespace grainczm
       tangent() const;
       const VectorType &
       right_hand_side() const;
-      /// f_int of the last assembly (grains, interfaces, contact) [N/m].
-      const VectorType &
-      internal_forces() const;
 
       /// Sets the constrained entries of a Newton correction to zero.
       void
@@ -353,9 +350,7 @@ namespace grainczm
       std::vector<PrescribedWork> prescribed_work;
       MatrixType                  grain_stiffness, system_matrix;
       VectorType                  rhs, internal_force, external_force;
-      /// Interface and contact forces, written also to rows owned elsewhere.
-      VectorType         point_forces;
-      mutable VectorType u_ghost;
+      mutable VectorType          u_ghost;
       /// Interface and contact forces in the ghosted layout.
       VectorType force_ghost;
       /// Built once: deal.II's vector assignment would build one per import.
