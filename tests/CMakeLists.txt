@@ -4,7 +4,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-foreach(name test_cohesive_law test_materials test_grain_mesh test_model test_explicit test_output)
+foreach(name test_cohesive_law test_materials test_grain_mesh test_model test_explicit test_path_following test_output)
   add_executable(${name} ${name}.cc gtest_mpi_main.cc)
   target_link_libraries(${name} grainczm_lib GTest::gtest ${GMSH_LIBRARY})
   target_include_directories(${name} PRIVATE ${GMSH_INCLUDE_DIR})
@@ -150,9 +150,15 @@ add_test(NAME cli.snapback_bar_mesh
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.snapback_bar_mesh PROPERTIES FIXTURES_SETUP snapback_bar)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/output/test_snapback)
+add_test(NAME cli.arc_length_through_snap_back
+  COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_snapback_bar_arc_length.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.arc_length_through_snap_back PROPERTIES
+  FIXTURES_REQUIRED snapback_bar
+  PASS_REGULAR_EXPRESSION "dissipation control, [^\n]* J/m per step\n.*\\[dissipation [^\n]*\n.*displacement control\n.*axial stress +-?[0-9.]+e-[0-9]+ MPa  Newton [0-9]+\nDone: [0-9]+ steps")
 add_test(NAME cli.displacement_control_stops_at_snap_back
   COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_snapback_bar.prm
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.displacement_control_stops_at_snap_back PROPERTIES
   FIXTURES_REQUIRED snapback_bar
-  PASS_REGULAR_EXPRESSION "axial stress +-23\\.[1-4][0-9]* MPa  Newton [0-9]+\nstep [0-9]+: Newton did not converge.*Stopped at platen displacement .*snap-back.*Every accepted step is in statistics.csv")
+  PASS_REGULAR_EXPRESSION "axial stress +-23\\.[1-4][0-9]* MPa  Newton [0-9]+\n(displacement control: Newton fails[^\n]*\n)+Stopped at platen displacement [^\n]*snap-back[^\n]*Every accepted step is in statistics.csv")

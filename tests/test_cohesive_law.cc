@@ -402,3 +402,57 @@ TEST(CohesiveLaw, ThreeDimensionalShearIsIsotropicInThePlane)
               1e-9 * p.cohesion); // parallel to the slip
   EXPECT_NEAR(r3.damage, r2.damage, 1e-12);
 }
+
+TEST(CohesiveLaw, StoredEnergyIsWhatUnloadingGivesBack)
+{
+  // A damaged point: the energy it stores is what the traction gives back
+  // on the way to zero jump (secant in opening, Bandis in closure, the
+  // elastic part of the friction spring in shear), and its gradient is the
+  // derivative (automatic differentiation against finite differences).
+  const auto       p = type_1();
+  const Law<2>     law(p);
+  const double     u_p = p.peak_opening(), L = p.mode_I_softening_length();
+  const History<2> damaged    = history_after(law, {jump(u_p + 0.3 * L, 0.)});
+  const auto       given_back = [&](const Tensor2 &from) {
+    // Midpoint rule along the straight line back to zero jump.
+    const unsigned int n   = 20000;
+    double             sum = 0.;
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const Tensor2 at = (1. - (i + 0.5) / n) * from;
+        History<2>    ignored;
+        sum += law.traction(at, damaged, ignored) * (from / n);
+      }
+    return sum;
+  };
+  const double closed = closure_for(p, 60 * MPa);
+  for (const Tensor2 &at : {jump(0.5 * (u_p + 0.3 * L), 0.),
+                            jump(-closed, 0.),
+                            jump(-closed, 0.2 * u_p)})
+    {
+      const auto r = law.evaluate(at, damaged);
+      // Shear unloading at constant closure: the friction spring's part
+      // unloads elastically, so the check holds where the path is elastic.
+      if (at[1] == 0.)
+        {
+          EXPECT_NEAR(r.stored_energy,
+                      given_back(at),
+                      1e-6 * std::abs(r.stored_energy));
+        }
+      for (unsigned int c = 0; c < 2; ++c)
+        {
+          const double h     = 1e-6 * (std::abs(at[c]) + u_p);
+          Tensor2      plus  = at;
+          Tensor2      minus = at;
+          plus[c] += h;
+          minus[c] -= h;
+          const double derivative =
+            (law.evaluate(plus, damaged).stored_energy -
+             law.evaluate(minus, damaged).stored_energy) /
+            (2 * h);
+          EXPECT_NEAR(r.stored_energy_gradient[c],
+                      derivative,
+                      1e-5 * (std::abs(derivative) + p.tensile_strength));
+        }
+    }
+}

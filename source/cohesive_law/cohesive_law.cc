@@ -168,12 +168,37 @@ namespace grainczm
 
     template <int dim>
     template <typename Number>
+    Number
+    Law<dim>::closure_energy(const Number &closure) const
+    {
+      using std::log;
+      // int_0^w k x / (1 - x/u_max) dx = k u_max (-u_max ln(1 - w/u_max) - w),
+      // continued past the linearization point like the stress.
+      const double k       = props.normal_stiffness;
+      const double u_max   = props.maximum_closure;
+      const double r       = props.closure_linearization_ratio;
+      const double w_limit = r * u_max;
+      // (Number, not auto: Sacado's expression templates must not outlive
+      // their operands.)
+      const auto integral = [&](const Number &w) -> Number {
+        return k * u_max * (-u_max * log(1. - w / u_max) - w);
+      };
+      if (value(closure) <= w_limit)
+        return integral(closure);
+      const Number excess = closure - w_limit;
+      return integral(Number(w_limit)) + k * w_limit / (1. - r) * excess +
+             0.5 * k / ((1. - r) * (1. - r)) * excess * excess;
+    }
+
+    template <int dim>
+    template <typename Number>
     void
     Law<dim>::compute(const std::array<Number, dim> &jump,
                       const History<dim>            &committed,
                       std::array<Number, dim>       &traction,
                       History<dim>                  &updated,
-                      double                        &damage) const
+                      double                        &damage,
+                      Number                        &stored_energy) const
     {
       using std::exp;
       using std::sqrt;
@@ -276,6 +301,18 @@ namespace grainczm
       // carries the whole section, cracked or not.
       traction[0] = value(u) > 0 ? sigma_cohesive : Number(-sigma_c);
 
+      // Recoverable energy of a damaged point (Response::stored_energy):
+      // the cohesive part unloads along its secant, the closure is elastic.
+      const bool damaged = committed.max_damage > 0 || value(D) > 0;
+      stored_energy      = 0.;
+      if (damaged)
+        {
+          stored_energy = value(u) > 0 ? Number(0.5 * sigma_cohesive * u) :
+                                         closure_energy(Number(-u));
+          for (unsigned int i = 1; i < dim; ++i)
+            stored_energy += 0.5 * tau_cohesive[i - 1] * jump[i];
+        }
+
       // Residual Coulomb friction on the damaged fraction 1 - chi(D):
       // elastic predictor with the shear stiffness, return to f_res. Its
       // plastic slip is tracked from the start; while the point is intact it
@@ -312,8 +349,14 @@ namespace grainczm
             tau_friction);
           const Number weight_damaged = 1. - chi;
           for (unsigned int i = 1; i < dim; ++i)
-            traction[i] =
-              tau_cohesive[i - 1] + weight_damaged * tau_friction[i - 1];
+            {
+              traction[i] =
+                tau_cohesive[i - 1] + weight_damaged * tau_friction[i - 1];
+              // The friction spring's elastic part is recoverable; its
+              // plastic slip is not.
+              stored_energy += weight_damaged * 0.5 * tau_friction[i - 1] *
+                               tau_friction[i - 1] / k_s;
+            }
         }
       else
         {
@@ -341,11 +384,18 @@ namespace grainczm
         jump_ad[d] = ADNumber<dim>(dim, d, jump[d]);
       Response<dim> response;
       response.history = committed;
-      compute(
-        jump_ad, committed, traction_ad, response.history, response.damage);
+      ADNumber<dim> stored;
+      compute(jump_ad,
+              committed,
+              traction_ad,
+              response.history,
+              response.damage,
+              stored);
+      response.stored_energy = stored.val();
       for (unsigned int i = 0; i < dim; ++i)
         {
-          response.traction[i] = traction_ad[i].val();
+          response.stored_energy_gradient[i] = stored.dx(i);
+          response.traction[i]               = traction_ad[i].val();
           for (unsigned int j = 0; j < dim; ++j)
             response.tangent[i][j] = traction_ad[i].dx(j);
         }
@@ -356,14 +406,17 @@ namespace grainczm
     dealii::Tensor<1, dim>
     Law<dim>::traction(const dealii::Tensor<1, dim> &jump,
                        const History<dim>           &committed,
-                       History<dim>                 &updated) const
+                       History<dim>                 &updated,
+                       double                       *stored_energy) const
     {
       std::array<double, dim> jump_array, traction_array;
       for (unsigned int d = 0; d < dim; ++d)
         jump_array[d] = jump[d];
       updated = committed;
-      double damage;
-      compute(jump_array, committed, traction_array, updated, damage);
+      double damage, stored;
+      compute(jump_array, committed, traction_array, updated, damage, stored);
+      if (stored_energy)
+        *stored_energy = stored;
       dealii::Tensor<1, dim> result;
       for (unsigned int d = 0; d < dim; ++d)
         result[d] = traction_array[d];

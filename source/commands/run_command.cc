@@ -16,6 +16,7 @@
 #include <grainczm/output/statistics_table.h>
 #include <grainczm/solvers/explicit_dynamics.h>
 #include <grainczm/solvers/newton.h>
+#include <grainczm/solvers/path_following.h>
 
 #include <algorithm>
 #include <cmath>
@@ -42,6 +43,8 @@ namespace grainczm
         double       final_shortening; ///< [m], negative pulls
         unsigned int n_steps;
         unsigned int max_cut_backs;
+        unsigned int max_steps;     ///< 0: ten times n_steps
+        double       stop_fraction; ///< of the peak stress; 0: never
         std::string  output_directory;
         unsigned int output_every;
 
@@ -77,6 +80,18 @@ namespace grainczm
                             Patterns::Integer(0),
                             "Times a step whose Newton iteration fails is "
                             "halved before the run stops [-].");
+          prm.declare_entry("Maximum steps",
+                            "0",
+                            Patterns::Integer(0),
+                            "Implicit: accepted steps after which the run "
+                            "stops (path following can take many more than "
+                            "Number of steps); 0: ten times Number of steps.");
+          prm.declare_entry("Stop at fraction of peak stress",
+                            "0",
+                            Patterns::Double(0, 1),
+                            "Implicit: stop once the axial stress has fallen "
+                            "below this fraction of its peak (0.5: at 50 % "
+                            "post-peak); 0: never [-].");
           prm.declare_entry(
             "Snapshot every (steps)",
             "5",
@@ -102,6 +117,8 @@ namespace grainczm
           n_steps          = prm.get_integer("Number of steps");
           explicit_solver  = prm.get("Solver") == "explicit";
           max_cut_backs    = prm.get_integer("Maximum step cut-backs");
+          max_steps        = prm.get_integer("Maximum steps");
+          stop_fraction    = prm.get_double("Stop at fraction of peak stress");
           output_directory = prm.get("Output directory");
           output_every     = prm.get_integer("Snapshot every (steps)");
           prm.leave_subsection();
@@ -122,6 +139,7 @@ namespace grainczm
         Model::ModelParameters::declare_parameters(prm);
         Solvers::NewtonParameters::declare_parameters(prm);
         Solvers::ExplicitParameters::declare_parameters(prm);
+        Solvers::PathFollowingParameters::declare_parameters(prm);
         RunParameters::declare_parameters(prm);
       }
 
@@ -185,6 +203,8 @@ namespace grainczm
       newton.parse_parameters(prm);
       Solvers::ExplicitParameters explicit_parameters;
       explicit_parameters.parse_parameters(prm);
+      Solvers::PathFollowingParameters path_parameters;
+      path_parameters.parse_parameters(prm);
       RunParameters run;
       run.parse_parameters(prm);
 
@@ -359,69 +379,71 @@ namespace grainczm
           return;
         }
 
-      columns.push_back("newton_iterations");
+      for (const char *name : {"newton_iterations",
+                               "constraint",
+                               "path_increment",
+                               "step_dissipation_J_per_m"})
+        columns.push_back(name);
       std::optional<Output::StatisticsTable> statistics;
       on_root(communicator, [&]() { statistics.emplace(out, columns); });
 
-      Solvers::Newton<2> solver(model, newton);
-      Model::VectorType  u = model.create_vector(), trial = u,
-                        last_increment = u;
-      double        last_step_size     = 0.;
-      double        displacement       = 0;
-      const double  increment          = run.final_shortening / run.n_steps;
-      unsigned int  step               = 0;
-      dealii::Timer timer;
+      const double              increment = run.final_shortening / run.n_steps;
+      Solvers::PathFollowing<2> solver(
+        model, newton, path_parameters, increment, run.max_cut_backs);
+      Model::VectorType u            = model.create_vector();
+      double            displacement = 0;
+      double            peak_stress  = 0.;
+      unsigned int      step         = 0;
+      dealii::Timer     timer;
       // Where the time goes, summed over the run (printed at its end).
       std::ostringstream  timing;
       dealii::TimerOutput timers(communicator,
                                  timing,
                                  dealii::TimerOutput::never,
                                  dealii::TimerOutput::wall_times);
+      const unsigned int  max_steps =
+        run.max_steps > 0 ? run.max_steps : 10 * run.n_steps;
       while (std::abs(displacement) <
              std::abs(run.final_shortening) * (1 - 1e-12))
         {
-          double                step_size = increment;
-          Solvers::NewtonResult result{false, 0, {}};
-          for (unsigned int cut = 0; cut <= run.max_cut_backs; ++cut)
+          if (step == max_steps)
             {
-              if (std::abs(displacement + step_size) >
-                  std::abs(run.final_shortening))
-                step_size = run.final_shortening - displacement;
-              // Predictor: extrapolate the last accepted increment, scaled
-              // to this step (the contact and interface states then start
-              // close to their new values).
-              trial = u;
-              if (last_step_size != 0.)
-                trial.add(step_size / last_step_size, last_increment);
-              else if (step == 0)
-                model.homogeneous_compression(step_size, trial);
-              model.set_platen_shortening(displacement + step_size);
-              result = solver.solve_step(model, trial, &timers);
-              if (result.converged)
-                break;
-              log << "step " << step + 1 << ": Newton did not converge in "
-                  << result.iterations << " iterations (residual "
-                  << result.residuals.back() << "); halving the step\n";
-              step_size /= 2;
+              log << "Stopped after Run/Maximum steps = " << max_steps
+                  << " steps at platen displacement " << displacement
+                  << " m.\n";
+              break;
             }
+          // The last displacement step ends on the final displacement.
+          solver.set_displacement_increment(std::abs(displacement + increment) >
+                                                std::abs(run.final_shortening) ?
+                                              run.final_shortening -
+                                                displacement :
+                                              increment);
+          const Solvers::PathStep result = solver.advance(u, &timers);
+          log << result.notes;
           if (!result.converged)
             {
               log << "Stopped at platen displacement " << displacement
-                  << " m: Newton fails even after " << run.max_cut_backs
-                  << " cut-backs (a snap-back needs the arc-length solver of "
-                     "issue 6). Every accepted step is in statistics.csv.\n";
+                  << " m: no step converges even after " << run.max_cut_backs
+                  << " cut-backs"
+                  << (path_parameters.constraint ==
+                          Solvers::PathFollowingParameters::Constraint::
+                            displacement ?
+                        " (a snap-back: Path following/Constraint = "
+                        "automatic traces it)" :
+                        "")
+                  << ". Every accepted step is in statistics.csv.\n";
               break;
             }
-          last_increment = trial;
-          last_increment -= u;
-          last_step_size = step_size;
-          u              = trial;
-          model.commit();
           ++step;
-          displacement += step_size;
+          displacement       = result.load_factor;
           const double force = model.top_reaction();
           auto         row   = common_row(step, displacement, u);
-          row.push_back(result.iterations);
+          for (const double value : {static_cast<double>(result.iterations),
+                                     static_cast<double>(result.constraint),
+                                     result.path_increment,
+                                     result.dissipation})
+            row.push_back(value);
           if (root) // a long run never loses what it computed
             statistics->add_row(row);
           log << "step " << std::setw(4) << step << "  displacement "
@@ -431,10 +453,27 @@ namespace grainczm
           if (newton.linear.type ==
               Solvers::LinearSolverParameters::Type::iterative)
             log << " (GMRES " << result.linear_iterations << ")";
+          if (result.constraint !=
+              Solvers::PathFollowingParameters::Constraint::displacement)
+            log << "  [" << Solvers::to_string(result.constraint) << " "
+                << result.path_increment << "]";
           log << "\n";
           log.flush();
           if (run.output_every > 0 && step % run.output_every == 0)
             snapshots.write(step, displacement, model, data, u, *triangulation);
+          // Post-peak stop: once the stress has fallen to the given
+          // fraction of the peak.
+          const double stress = force / model.width();
+          if (std::abs(stress) > std::abs(peak_stress))
+            peak_stress = stress;
+          if (run.stop_fraction > 0 &&
+              std::abs(stress) < run.stop_fraction * std::abs(peak_stress))
+            {
+              log << "Stopped post-peak: the axial stress " << stress * 1e-6
+                  << " MPa is below " << run.stop_fraction << " of the peak "
+                  << peak_stress * 1e-6 << " MPa.\n";
+              break;
+            }
         }
       log << "Done: " << step << " steps in " << timer.wall_time()
           << " s; results in " << out.string() << "\n";

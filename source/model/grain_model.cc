@@ -446,6 +446,10 @@ namespace grainczm
       rhs.reinit(external_force);
       internal_force.reinit(external_force);
       force_ghost.reinit(owned_dofs, ghost_dofs, communicator);
+      dissipation_ghost.reinit(force_ghost);
+      dissipation_gradient_vector.reinit(external_force);
+      platen_load_vector.reinit(external_force);
+      dirichlet_platen_load.reinit(external_force);
       u_ghost.reinit(owned_dofs, ghost_dofs, communicator);
       ghost_importer =
         std::make_unique<Epetra_Import>(u_ghost.trilinos_vector().Map(),
@@ -533,6 +537,19 @@ namespace grainczm
       for (const auto i : owned_dofs)
         trace_sum += grain_stiffness.diag_element(i);
       prescribed_diagonal = sum(trace_sum) / dof_handler.n_dofs();
+
+      // The grains are linear and both sides of an interface on a platen
+      // move with it, so with prescribed platens d(rhs)/d(shortening) is
+      // the constant -K_grains g on the free rows, g = d u / d shortening
+      // (-1 on the top platen's DoFs).
+      VectorType platen_motion(dirichlet_platen_load);
+      for (const auto index : top_prescribed)
+        if (owned_dofs.is_element(prescribed[index].first))
+          platen_motion(prescribed[index].first) = -1.;
+      platen_motion.compress(VectorOperation::insert);
+      grain_stiffness.vmult(dirichlet_platen_load, platen_motion);
+      dirichlet_platen_load *= -1.;
+      distribute_correction(dirichlet_platen_load);
     }
 
     template <int dim>
@@ -739,6 +756,10 @@ namespace grainczm
       force_ghost.trilinos_vector().PutScalar(0.);
       const double *v_local = u_ghost.trilinos_vector()[0];
       double       *f_local = force_ghost.trilinos_vector()[0];
+      if (with_tangent)
+        dissipation_ghost.trilinos_vector().PutScalar(0.);
+      double *g_local         = dissipation_ghost.trilinos_vector()[0];
+      trial_dissipation_local = 0.;
 
       // Interfaces: the law at every point this process evaluates, the jump
       // in the local frame.
@@ -762,11 +783,37 @@ namespace grainczm
           if (with_tangent)
             response = laws[point.law].evaluate(jump, point.committed);
           else
-            response.traction =
-              laws[point.law].traction(jump, point.committed, response.history);
-          point.trial          = response.history;
-          point.trial_jump     = jump;
-          point.trial_traction = response.traction;
+            response.traction = laws[point.law].traction(
+              jump, point.committed, response.history, &response.stored_energy);
+          point.trial               = response.history;
+          point.trial_jump          = jump;
+          point.trial_traction      = response.traction;
+          point.trial_stored_energy = response.stored_energy;
+          // Dissipation since the committed state (see
+          // trial_dissipation_increment()): work minus recoverable energy
+          // on a damaged point, nothing on an intact (reversible) one.
+          const bool     trial_damaged = response.history.max_damage > 0;
+          Tensor<1, dim> dissipation_gradient; // local frame, per weight
+          if (trial_damaged)
+            {
+              const Tensor<1, dim> step = jump - point.committed_jump;
+              const double         work =
+                point.work +
+                point.weight * 0.5 *
+                  ((point.committed_traction + response.traction) * step);
+              trial_dissipation_local +=
+                work - point.weight * response.stored_energy;
+              if (point.committed.max_damage > 0)
+                trial_dissipation_local -=
+                  point.work - point.weight * point.committed_stored_energy;
+              if (with_tangent)
+                dissipation_gradient =
+                  0.5 * (point.committed_traction + response.traction) +
+                  0.5 * transpose(response.tangent) * step -
+                  response.stored_energy_gradient;
+            }
+          const Tensor<1, dim> dissipation_force =
+            point.weight * transpose(point.rotation) * dissipation_gradient;
           const Tensor<1, dim> force =
             point.weight * transpose(point.rotation) * response.traction;
           // Local DoF order: for each pair k, dim DoFs of a then dim of b;
@@ -785,6 +832,10 @@ namespace grainczm
                   f_local[side == 0 ? point.ghost_a[k][c] :
                                       point.ghost_b[k][c]] +=
                     factor[i] * force[c];
+                  if (with_tangent && trial_damaged)
+                    g_local[side == 0 ? point.ghost_a[k][c] :
+                                        point.ghost_b[k][c]] +=
+                      factor[i] * dissipation_force[c];
                 }
           if (with_tangent)
             {
@@ -800,6 +851,8 @@ namespace grainczm
             }
         }
 
+      if (with_tangent)
+        platen_load_vector = dirichlet_platen_load;
       // Platens: node-to-plane penalty contact with Coulomb friction; the
       // contact force F on a node enters as internal force -F.
       for (auto &node : contact_nodes)
@@ -829,6 +882,16 @@ namespace grainczm
           node.trial_anchor =
             sliding ? u_x + tangential / k : node.committed_anchor;
           f_local[node.ghost_x] -= tangential;
+          if (with_tangent && node.top)
+            {
+              // The top platen's shortening deepens the penetration one for
+              // one: d(rhs_y)/ds = -k, and a sliding node's friction grows
+              // with the normal force.
+              platen_load_vector(node.dof_y) += -k;
+              if (sliding)
+                platen_load_vector(node.dof_x) +=
+                  (tangential > 0 ? 1. : -1.) * parameters.platen_friction * k;
+            }
           if (with_tangent)
             {
               // d(penetration)/d(u_y) = +1 on top, -1 at the bottom.
@@ -850,6 +913,18 @@ namespace grainczm
                                                   *ghost_importer,
                                                   Epetra_AddLocalAlso);
         AssertThrow(error == 0, ExcTrilinosError(error));
+        if (with_tangent)
+          {
+            platen_load_vector.compress(VectorOperation::add);
+            dissipation_gradient_vector.trilinos_vector().PutScalar(0.);
+            const int error =
+              dissipation_gradient_vector.trilinos_vector().Export(
+                dissipation_ghost.trilinos_vector(),
+                *ghost_importer,
+                Epetra_AddLocalAlso);
+            AssertThrow(error == 0, ExcTrilinosError(error));
+            distribute_correction(dissipation_gradient_vector);
+          }
       }
 
       // What the supports and platens do on the specimen, for its external
@@ -949,9 +1024,10 @@ namespace grainczm
                (point.trial_jump - point.committed_jump));
             committed_interface_work += work;
             point.work += work;
-            point.committed          = point.trial;
-            point.committed_jump     = point.trial_jump;
-            point.committed_traction = point.trial_traction;
+            point.committed               = point.trial;
+            point.committed_jump          = point.trial_jump;
+            point.committed_traction      = point.trial_traction;
+            point.committed_stored_energy = point.trial_stored_energy;
           }
       for (auto &node : contact_nodes)
         if (node.owned)
@@ -983,10 +1059,37 @@ namespace grainczm
       for (const auto &point : points)
         if (point.owned)
           local += point.committed.max_damage > 0 ?
-                     0.5 * point.weight *
-                       (point.committed_traction * point.committed_jump) :
+                     point.weight * point.committed_stored_energy :
                      point.work;
       return sum(local);
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::trial_dissipation_increment() const
+    {
+      return sum(trial_dissipation_local);
+    }
+
+    template <int dim>
+    const VectorType &
+    GrainModel<dim>::dissipation_gradient() const
+    {
+      return dissipation_gradient_vector;
+    }
+
+    template <int dim>
+    const VectorType &
+    GrainModel<dim>::platen_load() const
+    {
+      return platen_load_vector;
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::platen_shortening() const
+    {
+      return current_shortening;
     }
 
     template <int dim>

@@ -68,6 +68,15 @@ namespace grainczm
 
     LinearSolver::~LinearSolver() = default;
 
+    dealii::TrilinosWrappers::SolverDirect
+    LinearSolver::make_direct_solver(dealii::SolverControl &control) const
+    {
+      return dealii::TrilinosWrappers::SolverDirect(
+        control,
+        dealii::TrilinosWrappers::SolverDirect::AdditionalData(
+          false, parameters.direct_package));
+    }
+
     unsigned int
     LinearSolver::solve(const Model::MatrixType &matrix,
                         Model::VectorType       &x,
@@ -75,11 +84,8 @@ namespace grainczm
     {
       if (parameters.type == LinearSolverParameters::Type::direct)
         {
-          dealii::SolverControl                  control(1, 0);
-          dealii::TrilinosWrappers::SolverDirect direct(
-            control,
-            dealii::TrilinosWrappers::SolverDirect::AdditionalData(
-              false, parameters.direct_package));
+          dealii::SolverControl control(1, 0);
+          auto                  direct = make_direct_solver(control);
           direct.solve(matrix, x, b);
           return 1;
         }
@@ -117,6 +123,27 @@ namespace grainczm
       if (iterations_after_rebuild == 0)
         iterations_after_rebuild = std::max(1u, last_iterations);
       return last_iterations;
+    }
+
+    unsigned int
+    LinearSolver::solve_two(const Model::MatrixType &matrix,
+                            Model::VectorType       &x1,
+                            const Model::VectorType &b1,
+                            Model::VectorType       &x2,
+                            const Model::VectorType &b2)
+    {
+      if (parameters.type == LinearSolverParameters::Type::direct)
+        {
+          dealii::SolverControl control(1, 0);
+          auto                  direct = make_direct_solver(control);
+          direct.initialize(matrix);
+          direct.solve(x1, b1);
+          direct.solve(x2, b2);
+          return 2;
+        }
+      // The second solve reuses the hierarchy the first one left.
+      const unsigned int first = solve(matrix, x1, b1);
+      return first + solve(matrix, x2, b2);
     }
 
     void

@@ -68,6 +68,18 @@ namespace grainczm
       History<dim>           history;
       /// Damage D in force for this jump (>= history's previous value).
       double damage;
+      /**
+       * Energy per unit area the point would give back if unloaded now,
+       * for a damaged point (for an intact one the pre-peak is reversible
+       * and everything done on it is recoverable, so it is not computed):
+       * the cohesive part along its secant, 1/2 t_c . jump; the Bandis
+       * closure's integral when closed; the elastic part of the residual
+       * friction spring, (1 - chi) |tau_f|^2 / (2 k_s) [J/m^2].
+       * Work minus this is the dissipation (doc/path_following.md).
+       */
+      double stored_energy = 0.;
+      /// d stored_energy / d jump [Pa].
+      dealii::Tensor<1, dim> stored_energy_gradient;
     };
 
     template <int dim>
@@ -81,11 +93,13 @@ namespace grainczm
       evaluate(const dealii::Tensor<1, dim> &jump,
                const History<dim>           &committed) const;
 
-      /// Traction and updated history only (explicit solver, cheaper).
+      /// Traction and updated history only (explicit solver, cheaper);
+      /// the stored energy (see Response) into @p stored_energy if given.
       dealii::Tensor<1, dim>
       traction(const dealii::Tensor<1, dim> &jump,
                const History<dim>           &committed,
-               History<dim>                 &updated) const;
+               History<dim>                 &updated,
+               double                       *stored_energy = nullptr) const;
 
       const InterfaceProperties &
       properties() const;
@@ -97,11 +111,17 @@ namespace grainczm
               const History<dim>            &committed,
               std::array<Number, dim>       &traction,
               History<dim>                  &updated,
-              double                        &damage) const;
+              double                        &damage,
+              Number                        &stored_energy) const;
 
       template <typename Number>
       Number
       compressive_normal_stress(const Number &opening) const;
+
+      /// Integral of the Bandis closure stress up to @p closure [J/m^2].
+      template <typename Number>
+      Number
+      closure_energy(const Number &closure) const;
 
       InterfaceProperties props;
       // Quantities that do not depend on the state, computed once.

@@ -107,6 +107,8 @@ namespace grainczm
       dealii::Tensor<1, dim>    committed_jump, trial_jump;
       dealii::Tensor<1, dim>    committed_traction, trial_traction;
       double                    work = 0.; ///< done on it so far [J/m]
+      /// Recoverable energy per area of a damaged point (Response) [J/m^2].
+      double committed_stored_energy = 0., trial_stored_energy = 0.;
     };
 
     /// A specimen node that a rigid platen can touch (node-to-plane).
@@ -237,7 +239,8 @@ namespace grainczm
 
       /// Energy the interfaces would give back on unloading (committed): an
       /// intact point is reversible, so all the work done on it; a damaged
-      /// one unloads along its secant, 1/2 w t . delta [J/m].
+      /// one its CohesiveLaw::Response::stored_energy (secant cohesive
+      /// part, Bandis closure, elastic part of the friction spring) [J/m].
       /// interface_work() minus this is the dissipated energy.
       double
       interface_elastic_energy() const;
@@ -265,6 +268,31 @@ namespace grainczm
       /// nodes in contact) [N/m]; 0 when nothing is loaded.
       double
       mean_boundary_force() const;
+
+      /**
+       * Energy the interfaces dissipate between the committed state and
+       * the last assembled one [J/m]: work minus the change of recoverable
+       * energy, over the damaged points (an intact point is reversible).
+       * It is the quantity of the dissipation-based arc-length constraint
+       * and adds up, step by step, to interface_work() -
+       * interface_elastic_energy(). Collective.
+       */
+      double
+      trial_dissipation_increment() const;
+
+      /// d trial_dissipation_increment() / du at the last assembly with
+      /// tangent (zero on the prescribed DoFs) [N/m].
+      const VectorType &
+      dissipation_gradient() const;
+
+      /// d(right_hand_side()) / d(platen shortening) at the last assembly
+      /// with tangent: the load vector f-hat of path following [N/m^2].
+      const VectorType &
+      platen_load() const;
+
+      /// The top platen's current shortening [m].
+      double
+      platen_shortening() const;
 
       /// Every prescribed DoF and its value (the same on all processes).
       const std::vector<std::pair<dealii::types::global_dof_index, double>> &
@@ -353,6 +381,11 @@ namespace grainczm
       mutable VectorType          u_ghost;
       /// Interface and contact forces in the ghosted layout.
       VectorType force_ghost;
+      /// Path following: the dissipation gradient (and its ghosted
+      /// assembly), the platen load vector and its constant Dirichlet part.
+      VectorType dissipation_gradient_vector, dissipation_ghost,
+        platen_load_vector, dirichlet_platen_load;
+      double trial_dissipation_local = 0.;
       /// Built once: deal.II's vector assignment would build one per import.
       std::unique_ptr<Epetra_Import>     ghost_importer;
       std::vector<CohesiveLaw::Law<dim>> laws;

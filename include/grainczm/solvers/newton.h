@@ -4,6 +4,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
 
 #include <grainczm/model/grain_model.h>
 
@@ -61,7 +62,20 @@ namespace grainczm
             Model::VectorType       &x,
             const Model::VectorType &b);
 
+      /// K x1 = b1 and K x2 = b2 on one factorization (one hierarchy):
+      /// the two right-hand sides of a bordered Newton iteration.
+      unsigned int
+      solve_two(const Model::MatrixType &matrix,
+                Model::VectorType       &x1,
+                const Model::VectorType &b1,
+                Model::VectorType       &x2,
+                const Model::VectorType &b2);
+
     private:
+      /// The Amesos solver of the parameters (factorizes on use).
+      dealii::TrilinosWrappers::SolverDirect
+      make_direct_solver(dealii::SolverControl &control) const;
+
       LinearSolverParameters                                     parameters;
       std::vector<std::vector<bool>>                             constant_modes;
       std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;

@@ -1,0 +1,173 @@
+#ifndef grainczm_solvers_path_following_h
+#define grainczm_solvers_path_following_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+
+#include <grainczm/model/grain_model.h>
+#include <grainczm/solvers/newton.h>
+
+#include <string>
+
+namespace grainczm
+{
+  namespace Solvers
+  {
+    /**
+     * Subsection "Path following": which constraint closes the equilibrium
+     * equations r(a, lambda) = 0, lambda being the top platen's shortening,
+     * and how its increment adapts (doc/path_following.md).
+     */
+    struct PathFollowingParameters
+    {
+      enum class Constraint
+      {
+        displacement, ///< lambda prescribed step by step
+        dissipation,  ///< energy dissipated per step prescribed
+        crisfield,    ///< |Delta a| prescribed (cylindrical arc length)
+        automatic     ///< displacement, dissipation once cracking starts
+      } constraint = Constraint::displacement;
+      /// Automatic: switch to dissipation control after a displacement step
+      /// that dissipates more than this fraction of the work done in it.
+      double switch_fraction = 0.01;
+      /// First dissipation increment [J/m]; 0: that of the switching step.
+      double initial_dissipation = 0.;
+      /// Bounds of the dissipation increment [J/m]; 0: 1e-3 and 10 times
+      /// the first one.
+      double minimum_dissipation = 0., maximum_dissipation = 0.;
+      /// Crisfield: arc length [m]; 0: the norm of the first step.
+      double arc_length = 0.;
+      /// Newton iterations a step should take; the increment adapts as
+      /// Delta tau *= 0.5^((n - n_opt) / 4).
+      unsigned int optimal_iterations = 5;
+      /// A dissipation step whose platen motion exceeds this many
+      /// displacement increments asks for a jump (elastic unloading or
+      /// reloading): it is rejected and the step is taken under
+      /// displacement control.
+      double maximum_jump = 10.;
+      /// A displacement step that drops the axial force by more than this
+      /// fraction of the peak force has jumped over a snap-back to another
+      /// branch of equilibrium: it counts as failed.
+      double maximum_load_drop = 0.1;
+      /// Converged when |dissipation - Delta tau| < this x Delta tau.
+      double constraint_tolerance = 1e-6;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    const char *
+    to_string(PathFollowingParameters::Constraint constraint);
+
+    /// One accepted (or finally failed) step of PathFollowing.
+    struct PathStep
+    {
+      bool converged = false;
+      /// The constraint the step was solved with (never automatic).
+      PathFollowingParameters::Constraint constraint =
+        PathFollowingParameters::Constraint::displacement;
+      double load_factor    = 0.; ///< lambda after the step [m]
+      double load_increment = 0.; ///< its change in the step [m]
+      /// The prescribed increment: Delta lambda [m], Delta tau [J/m] or
+      /// Delta l [m], by constraint.
+      double       path_increment    = 0.;
+      double       dissipation       = 0.; ///< dissipated in the step [J/m]
+      unsigned int iterations        = 0;  ///< Newton, of the accepted try
+      unsigned int linear_iterations = 0;
+      unsigned int attempts          = 0; ///< tries, cut-backs included
+      /// Switches and cut-backs, one line each, for the log.
+      std::string notes;
+    };
+
+    /**
+     * Implicit path following on a GrainModel: each step solves
+     * r(a, lambda) = 0 together with the constraint in force by a bordered
+     * Newton iteration (two right-hand sides, r and f-hat = dr/dlambda, on
+     * one factorization), commits the model, and adapts the next
+     * increment. Under automatic control it starts with displacement
+     * control, switches to dissipation control once the interfaces
+     * dissipate, and back when the dissipation constraint cannot be met or
+     * would make the platens jump.
+     */
+    template <int dim>
+    class PathFollowing
+    {
+    public:
+      /// @p displacement_increment: the platen step of displacement control
+      /// [m] (its sign sets the loading direction).
+      PathFollowing(Model::GrainModel<dim>        &model,
+                    const NewtonParameters        &newton,
+                    const PathFollowingParameters &parameters,
+                    const double                   displacement_increment,
+                    const unsigned int             max_cut_backs);
+
+      /// Finds and commits the next equilibrium state; @p u is the
+      /// committed displacement (updated on success).
+      PathStep
+      advance(Model::VectorType &u, dealii::TimerOutput *timer = nullptr);
+
+      /// The platen step of displacement control from now on [m].
+      void
+      set_displacement_increment(const double increment);
+
+      /// The constraint the next step will use.
+      PathFollowingParameters::Constraint
+      active_constraint() const;
+
+    private:
+      using Constraint = PathFollowingParameters::Constraint;
+
+      /// Newton under displacement control to lambda + @p increment; why it
+      /// failed, or empty.
+      std::string
+      solve_displacement(Model::VectorType   &trial,
+                         const double         increment,
+                         PathStep            &step,
+                         dealii::TimerOutput *timer);
+
+      /// Bordered Newton under the dissipation or Crisfield constraint.
+      bool
+      solve_bordered(const Model::VectorType &u,
+                     Model::VectorType       &trial,
+                     const Constraint         constraint,
+                     const double             target,
+                     PathStep                &step,
+                     dealii::TimerOutput     *timer);
+
+      /// Sets the first dissipation increment and its bounds.
+      void
+      start_dissipation_control(const double first);
+
+      /// Commits a converged trial state and records the step.
+      void
+      accept(Model::VectorType       &u,
+             const Model::VectorType &trial,
+             PathStep                &step);
+
+      Model::GrainModel<dim> &model;
+      NewtonParameters        newton_parameters;
+      PathFollowingParameters parameters;
+      Newton<dim>             newton;
+      LinearSolver            linear;
+      double                  displacement_increment;
+      unsigned int            max_cut_backs;
+
+      Constraint active;
+      double     lambda = 0.; ///< committed platen shortening [m]
+      double     dissipation_increment = 0., minimum_dissipation = 0.,
+             maximum_dissipation = 0.;
+      double arc_length          = 0.;
+      /// Last accepted increment of u and of lambda (the predictor).
+      Model::VectorType last_increment;
+      double            last_load_increment = 0.;
+      Constraint        last_constraint     = Constraint::displacement;
+      double            committed_reaction  = 0.;
+      double            peak_reaction       = 0.;
+      unsigned int      n_accepted          = 0;
+    };
+  } // namespace Solvers
+} // namespace grainczm
+
+#endif

@@ -1,0 +1,507 @@
+#include <grainczm/base/exceptions.h>
+#include <grainczm/solvers/path_following.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+namespace grainczm
+{
+  namespace Solvers
+  {
+    void
+    PathFollowingParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      namespace Patterns = dealii::Patterns;
+      prm.enter_subsection("Path following");
+      prm.declare_entry(
+        "Constraint",
+        "displacement",
+        Patterns::Selection("displacement|dissipation|crisfield|automatic"),
+        "What each implicit step prescribes: displacement (the platen "
+        "motion; stops at a snap-back), dissipation (the energy the "
+        "interfaces dissipate, Gutierrez 2004; traces snap-backs), "
+        "crisfield (the norm of the displacement increment, a reference), "
+        "automatic (displacement until the interfaces dissipate, then "
+        "dissipation, back to displacement when that cannot go on).");
+      prm.declare_entry("Switch fraction",
+                        "0.01",
+                        Patterns::Double(0),
+                        "automatic: switch to dissipation control after a "
+                        "displacement step that dissipates more than this "
+                        "fraction of the work done in it [-].");
+      prm.declare_entry("Dissipation increment (J/m)",
+                        "0",
+                        Patterns::Double(0),
+                        "First dissipation increment per step, per unit "
+                        "thickness; 0: what the step before the switch "
+                        "dissipated.");
+      prm.declare_entry("Minimum dissipation increment (J/m)",
+                        "0",
+                        Patterns::Double(0),
+                        "Lower bound of the adapted increment; 0: 1e-3 "
+                        "times the first one.");
+      prm.declare_entry("Maximum dissipation increment (J/m)",
+                        "0",
+                        Patterns::Double(0),
+                        "Upper bound of the adapted increment; 0: 10 times "
+                        "the first one.");
+      prm.declare_entry("Arc length (mm)",
+                        "0",
+                        Patterns::Double(0),
+                        "crisfield: norm of the displacement increment of a "
+                        "step; 0: that of the first step.");
+      prm.declare_entry("Optimal iterations",
+                        "5",
+                        Patterns::Integer(1),
+                        "Newton iterations a step should take: the increment "
+                        "is multiplied by 0.5^((n - optimal) / 4) [-].");
+      prm.declare_entry("Maximum jump",
+                        "10",
+                        Patterns::Double(1),
+                        "A dissipation step that moves the platen by more "
+                        "than this many displacement increments is a jump "
+                        "(elastic unloading or reloading): it is taken under "
+                        "displacement control instead [-].");
+      prm.declare_entry("Maximum load drop",
+                        "0.1",
+                        Patterns::Double(0),
+                        "A displacement step that lowers the platen force by "
+                        "more than this fraction of its peak has jumped over "
+                        "a snap-back onto another equilibrium branch: it is "
+                        "cut back, and under automatic control taken under "
+                        "dissipation control instead [-].");
+      prm.declare_entry("Constraint tolerance",
+                        "1e-6",
+                        Patterns::Double(0),
+                        "Converged when the constraint is met to this "
+                        "fraction of its increment [-].");
+      prm.leave_subsection();
+    }
+
+    void
+    PathFollowingParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Path following");
+      const std::string name = prm.get("Constraint");
+      constraint             = name == "dissipation" ? Constraint::dissipation :
+                               name == "crisfield"   ? Constraint::crisfield :
+                               name == "automatic"   ? Constraint::automatic :
+                                                       Constraint::displacement;
+      switch_fraction        = prm.get_double("Switch fraction");
+      initial_dissipation    = prm.get_double("Dissipation increment (J/m)");
+      minimum_dissipation =
+        prm.get_double("Minimum dissipation increment (J/m)");
+      maximum_dissipation =
+        prm.get_double("Maximum dissipation increment (J/m)");
+      arc_length           = prm.get_double("Arc length (mm)") * 1e-3;
+      optimal_iterations   = prm.get_integer("Optimal iterations");
+      maximum_jump         = prm.get_double("Maximum jump");
+      constraint_tolerance = prm.get_double("Constraint tolerance");
+      maximum_load_drop    = prm.get_double("Maximum load drop");
+      prm.leave_subsection();
+      if (!(constraint_tolerance > 0 && constraint_tolerance < 1))
+        throw InputError(
+          "Path following/Constraint tolerance must lie in (0, 1).");
+      if (maximum_dissipation > 0 && minimum_dissipation > maximum_dissipation)
+        throw InputError("Path following/Minimum dissipation increment (J/m) "
+                         "exceeds the maximum one.");
+      if (constraint == Constraint::dissipation && initial_dissipation == 0.)
+        throw InputError(
+          "Path following/Constraint = dissipation needs a Dissipation "
+          "increment (J/m) > 0 (an intact specimen dissipates nothing, so "
+          "there is no step to take it from; automatic starts under "
+          "displacement control and measures it).");
+    }
+
+    const char *
+    to_string(const PathFollowingParameters::Constraint constraint)
+    {
+      using C = PathFollowingParameters::Constraint;
+      switch (constraint)
+        {
+          case C::displacement:
+            return "displacement";
+          case C::dissipation:
+            return "dissipation";
+          case C::crisfield:
+            return "crisfield";
+          case C::automatic:
+            return "automatic";
+        }
+      return "unknown";
+    }
+
+    template <int dim>
+    PathFollowing<dim>::PathFollowing(Model::GrainModel<dim>        &model,
+                                      const NewtonParameters        &newton,
+                                      const PathFollowingParameters &parameters,
+                                      const double       displacement_increment,
+                                      const unsigned int max_cut_backs)
+        : model(model)
+        , newton_parameters(newton)
+        , parameters(parameters)
+        , newton(model, newton)
+        , linear(newton.linear, model.get_dof_handler())
+        , displacement_increment(displacement_increment)
+        , max_cut_backs(max_cut_backs)
+        , active(parameters.constraint == Constraint::automatic ?
+                   Constraint::displacement :
+                   parameters.constraint)
+        , lambda(model.platen_shortening())
+        , arc_length(parameters.arc_length)
+        , last_increment(model.create_vector())
+    {
+      if (parameters.initial_dissipation > 0)
+        start_dissipation_control(parameters.initial_dissipation);
+    }
+
+    template <int dim>
+    void
+    PathFollowing<dim>::start_dissipation_control(const double first)
+    {
+      dissipation_increment = first;
+      minimum_dissipation   = parameters.minimum_dissipation > 0 ?
+                                parameters.minimum_dissipation :
+                                1e-3 * first;
+      maximum_dissipation   = parameters.maximum_dissipation > 0 ?
+                                parameters.maximum_dissipation :
+                                10 * first;
+    }
+
+    template <int dim>
+    void
+    PathFollowing<dim>::set_displacement_increment(const double increment)
+    {
+      displacement_increment = increment;
+    }
+
+    template <int dim>
+    PathFollowingParameters::Constraint
+    PathFollowing<dim>::active_constraint() const
+    {
+      return active;
+    }
+
+    template <int dim>
+    std::string
+    PathFollowing<dim>::solve_displacement(Model::VectorType   &trial,
+                                           const double         increment,
+                                           PathStep            &step,
+                                           dealii::TimerOutput *timer)
+    {
+      // Predictor: the last increment scaled to this one, if that was a
+      // displacement step too (after a snap-back it may point backwards).
+      if (last_load_increment != 0. &&
+          last_constraint == Constraint::displacement)
+        trial.add(increment / last_load_increment, last_increment);
+      else if (n_accepted == 0)
+        model.homogeneous_compression(increment, trial);
+      model.set_platen_shortening(lambda + increment);
+      const NewtonResult result = newton.solve_step(model, trial, timer);
+      step.iterations           = result.iterations;
+      step.linear_iterations += result.linear_iterations;
+      step.path_increment = increment;
+      if (!result.converged)
+        return "Newton fails";
+      // Newton may converge on the far side of a snap-back (the broken
+      // branch at the same platen position): a continuous path cannot
+      // lose that much force in one small step.
+      const double peak =
+        std::max(std::abs(peak_reaction), std::abs(model.top_reaction()));
+      const double drop =
+        (std::abs(committed_reaction) - std::abs(model.top_reaction()));
+      if (peak > 0 && drop > parameters.maximum_load_drop * peak)
+        {
+          std::ostringstream reason;
+          reason << "the step would drop the force by " << 100 * drop / peak
+                 << " % of the peak at once (a snap-back jumped over)";
+          return reason.str();
+        }
+      return "";
+    }
+
+    template <int dim>
+    bool
+    PathFollowing<dim>::solve_bordered(const Model::VectorType &u,
+                                       Model::VectorType       &trial,
+                                       const Constraint         constraint,
+                                       const double             target,
+                                       PathStep                &step,
+                                       dealii::TimerOutput     *timer)
+    {
+      const auto timed = [timer](const char *section) {
+        return timer ?
+                 std::make_unique<dealii::TimerOutput::Scope>(*timer, section) :
+                 nullptr;
+      };
+      const bool        dissipation = constraint == Constraint::dissipation;
+      Model::VectorType x_r = model.create_vector(), x_f = x_r, increment = x_r;
+      double            load = lambda;
+      step.path_increment    = target;
+      for (unsigned int iteration = 0;; ++iteration)
+        {
+          model.set_platen_shortening(load);
+          model.apply_boundary_values(trial);
+          {
+            const auto scope = timed("assembly with tangent");
+            model.assemble(trial, true);
+          }
+          increment = trial;
+          increment -= u;
+          model.distribute_correction(increment);
+          const double residual =
+            model.right_hand_side().l2_norm() / model.force_scale();
+          // The constraint phi and its tolerance.
+          const double phi           = dissipation ?
+                                         model.trial_dissipation_increment() - target :
+                                         increment.norm_sqr() - target * target;
+          const double phi_tolerance = parameters.constraint_tolerance *
+                                       (dissipation ? target : target * target);
+          if (iteration > 0 && residual < newton_parameters.tolerance &&
+              std::abs(phi) < phi_tolerance)
+            {
+              step.iterations = iteration;
+              return true;
+            }
+          if (iteration == newton_parameters.max_iterations ||
+              !std::isfinite(residual) || !std::isfinite(load))
+            return false;
+          {
+            const auto scope = timed("linear solve");
+            step.linear_iterations += linear.solve_two(model.tangent(),
+                                                       x_r,
+                                                       model.right_hand_side(),
+                                                       x_f,
+                                                       model.platen_load());
+          }
+          model.distribute_correction(x_r);
+          model.distribute_correction(x_f);
+          double d_load;
+          if (dissipation)
+            {
+              // phi + h.(x_r + d_load x_f) = 0, h = d(dissipation)/du.
+              const auto  &h           = model.dissipation_gradient();
+              const double h_f         = h * x_f;
+              const double denominator = std::abs(h_f);
+              if (!(denominator > 1e-14 * h.l2_norm() * x_f.l2_norm()) ||
+                  h_f == 0.)
+                return false; // nothing here can dissipate
+              d_load = -(phi + h * x_r) / h_f;
+            }
+          else
+            {
+              // |increment + x_r + d_load x_f|^2 = target^2: pick the root
+              // that keeps going the way the step (or the last one) went.
+              Model::VectorType base = increment;
+              base += x_r;
+              const double a = x_f.norm_sqr(), b = 2 * (x_f * base),
+                           c            = base.norm_sqr() - target * target;
+              const double discriminant = b * b - 4 * a * c;
+              if (!(a > 0) || discriminant < 0)
+                return false;
+              const double root_1  = (-b + std::sqrt(discriminant)) / (2 * a),
+                           root_2  = (-b - std::sqrt(discriminant)) / (2 * a);
+              const auto alignment = [&](const double root) {
+                if (iteration == 0)
+                  {
+                    const double direction = n_accepted > 0 ?
+                                               last_increment * x_f :
+                                               displacement_increment;
+                    return root * (direction >= 0 ? 1. : -1.);
+                  }
+                return base * increment + root * (x_f * increment);
+              };
+              d_load = alignment(root_1) >= alignment(root_2) ? root_1 : root_2;
+            }
+          trial += x_r;
+          trial.add(d_load, x_f);
+          load += d_load;
+        }
+    }
+
+    template <int dim>
+    void
+    PathFollowing<dim>::accept(Model::VectorType       &u,
+                               const Model::VectorType &trial,
+                               PathStep                &step)
+    {
+      step.converged      = true;
+      step.dissipation    = model.trial_dissipation_increment();
+      step.load_increment = model.platen_shortening() - lambda;
+      last_increment      = trial;
+      last_increment -= u;
+      last_load_increment = step.load_increment;
+      last_constraint     = step.constraint;
+      u                   = trial;
+      model.commit();
+      lambda             = model.platen_shortening();
+      step.load_factor   = lambda;
+      committed_reaction = model.top_reaction();
+      peak_reaction = std::max(peak_reaction, std::abs(committed_reaction));
+      ++n_accepted;
+    }
+
+    template <int dim>
+    PathStep
+    PathFollowing<dim>::advance(Model::VectorType   &u,
+                                dealii::TimerOutput *timer)
+    {
+      PathStep           step;
+      std::ostringstream notes;
+      const bool automatic    = parameters.constraint == Constraint::automatic;
+      Model::VectorType trial = model.create_vector();
+      // Each mode gets its cut-backs; a mode change restarts them, at most
+      // twice per step so that two failing modes cannot alternate forever.
+      for (unsigned int mode_change = 0; mode_change < 3; ++mode_change)
+        {
+          const Constraint mode = active;
+          bool             jump = false;
+          if (mode == Constraint::displacement)
+            {
+              double increment = displacement_increment;
+              for (unsigned int cut = 0; cut <= max_cut_backs; ++cut)
+                {
+                  ++step.attempts;
+                  trial = u;
+                  const std::string failure =
+                    solve_displacement(trial, increment, step, timer);
+                  if (failure.empty())
+                    {
+                      const double work =
+                        0.5 * (committed_reaction + model.top_reaction()) *
+                        increment;
+                      const double dissipated =
+                        model.trial_dissipation_increment();
+                      step.constraint = Constraint::displacement;
+                      accept(u, trial, step);
+                      if (automatic && dissipated > 0 &&
+                          dissipated >
+                            parameters.switch_fraction * std::abs(work))
+                        {
+                          active = Constraint::dissipation;
+                          if (dissipation_increment == 0.)
+                            start_dissipation_control(dissipated);
+                          notes << "the step dissipated " << dissipated
+                                << " J/m (" << dissipated / std::abs(work)
+                                << " of its work): dissipation control, "
+                                << dissipation_increment << " J/m per step\n";
+                        }
+                      step.notes = notes.str();
+                      return step;
+                    }
+                  notes << "displacement control: " << failure << " for a "
+                        << increment << " m step; halving it\n";
+                  increment /= 2;
+                }
+              if (!automatic)
+                break;
+              // A snap-back (or a peak under load control): continue under
+              // dissipation control, with a first increment taken from
+              // what the interfaces have dissipated so far if none is set.
+              if (dissipation_increment == 0.)
+                {
+                  const double so_far =
+                    model.interface_work() - model.interface_elastic_energy();
+                  if (!(so_far > 0))
+                    break;
+                  start_dissipation_control(0.01 * so_far);
+                }
+              active = Constraint::dissipation;
+              notes << "displacement control fails (a snap-back?): "
+                       "dissipation control, "
+                    << dissipation_increment << " J/m per step\n";
+              continue;
+            }
+
+          // Dissipation or Crisfield arc length.
+          if (mode == Constraint::crisfield && arc_length == 0.)
+            {
+              // The first step under displacement control sets the length.
+              active = Constraint::displacement;
+              for (unsigned int cut = 0; cut <= max_cut_backs; ++cut)
+                {
+                  ++step.attempts;
+                  trial = u;
+                  if (solve_displacement(
+                        trial, displacement_increment / (1 << cut), step, timer)
+                        .empty())
+                    {
+                      Model::VectorType increment = trial;
+                      increment -= u;
+                      model.distribute_correction(increment);
+                      arc_length      = increment.l2_norm();
+                      step.constraint = Constraint::displacement;
+                      accept(u, trial, step);
+                      active = Constraint::crisfield;
+                      notes << "arc length " << arc_length
+                            << " m, from this first step\n";
+                      step.notes = notes.str();
+                      return step;
+                    }
+                }
+              active = Constraint::crisfield;
+              break;
+            }
+          double &target = mode == Constraint::dissipation ?
+                             dissipation_increment :
+                             arc_length;
+          for (unsigned int cut = 0; cut <= max_cut_backs; ++cut)
+            {
+              ++step.attempts;
+              trial           = u;
+              step.constraint = mode;
+              if (solve_bordered(u, trial, mode, target, step, timer))
+                {
+                  const double moved = model.platen_shortening() - lambda;
+                  if (mode == Constraint::dissipation &&
+                      std::abs(moved) > parameters.maximum_jump *
+                                          std::abs(displacement_increment))
+                    {
+                      notes << "dissipation control asks for a jump of the "
+                               "platen by "
+                            << moved << " m\n";
+                      jump = true;
+                      break;
+                    }
+                  accept(u, trial, step);
+                  // Fewer iterations than wanted: a longer step next time.
+                  const double factor =
+                    std::pow(0.5,
+                             (static_cast<double>(step.iterations) -
+                              parameters.optimal_iterations) /
+                               4.);
+                  target *= factor;
+                  if (mode == Constraint::dissipation)
+                    target = std::clamp(target,
+                                        minimum_dissipation,
+                                        maximum_dissipation);
+                  step.notes = notes.str();
+                  return step;
+                }
+              notes << to_string(mode) << " control: no convergence with "
+                    << target
+                    << (mode == Constraint::dissipation ? " J/m" : " m")
+                    << "; halving it\n";
+              target /= 2;
+              if (mode == Constraint::dissipation &&
+                  target < minimum_dissipation)
+                break;
+            }
+          if (mode == Constraint::dissipation && target < minimum_dissipation)
+            target = minimum_dissipation;
+          if (!automatic)
+            break;
+          active = Constraint::displacement;
+          notes << (jump ? "" : "dissipation control cannot go on: ")
+                << "displacement control\n";
+        }
+      step.notes     = notes.str();
+      step.converged = false;
+      return step;
+    }
+
+    template class PathFollowing<2>;
+  } // namespace Solvers
+} // namespace grainczm

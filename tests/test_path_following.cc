@@ -1,0 +1,320 @@
+// Path following against closed forms: a bar with one cohesive interface,
+// longer than its snap-back length, pulled apart. Displacement control
+// cannot pass the vertical tangent; dissipation control (alone and
+// switched to automatically) traces u = sigma L / E' + w(sigma) through the
+// snap-back to full separation, and the energy it dissipates is the law's
+// work to separation. Also: the platen load vector against a finite
+// difference, and bad parameters.
+#include <deal.II/base/parameter_handler.h>
+
+#include <grainczm/base/exceptions.h>
+#include <grainczm/cohesive_law/softening_function.h>
+#include <grainczm/solvers/path_following.h>
+
+#include "model_fixtures.h"
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+using namespace grainczm;
+using namespace grainczm::test_fixtures;
+using Constraint = Solvers::PathFollowingParameters::Constraint;
+
+namespace
+{
+  // A 1 x 2 mm bar of two square grains of one mineral, one interface
+  // across it at mid-height, frictionless platens: uniaxial stress.
+  // f_t = 50 MPa, k_n = 2.3e14 Pa/m.
+  constexpr double a = 1e-3, f_t = 50e6, k_n = 2.3e14;
+
+  // (e^2 - 2e) f_t^2 / k_n is the exponential pre-peak's work (notes 1).
+  constexpr double
+  euler_e2_minus_2e()
+  {
+    return 2.718281828459045 * 2.718281828459045 - 2 * 2.718281828459045;
+  }
+
+  struct BarRun
+  {
+    std::vector<double> end_displacement, stress, opening, step_dissipation,
+      path_increment;
+    std::vector<Constraint> constraint;
+    double                  dissipated = 0., work_to_separation = 0.;
+    bool                    finished = false;
+  };
+
+  BarRun
+  pull_bar(const Solvers::PathFollowingParameters &parameters,
+           const double                            total_pull,
+           const unsigned int                      max_steps)
+  {
+    Specimen    bar(1, 2, a, rock(k_n * 1e-9, f_t * 1e-6));
+    const auto &properties = bar.materials.interface_properties(1);
+    BarRun      run;
+    run.work_to_separation = a * ((euler_e2_minus_2e()) * f_t * f_t / k_n +
+                                  CohesiveLaw::SofteningFunction::integral *
+                                    f_t * properties.mode_I_softening_length());
+    const double              increment = -2e-7;
+    Solvers::PathFollowing<2> solver(
+      *bar.model, newton_parameters(1e-10, 25), parameters, increment, 4);
+    for (unsigned int step = 0; step < max_steps; ++step)
+      {
+        const auto result = solver.advance(bar.u);
+        if (!result.converged)
+          {
+            std::cout << "stopped: " << result.notes;
+            break;
+          }
+        run.end_displacement.push_back(-result.load_factor);
+        run.stress.push_back(-bar.model->top_reaction() / a);
+        // Every interface point carries the same opening (uniform stress).
+        double opening = 0.;
+        for (const auto &point : bar.model->interface_points())
+          if (point.owned)
+            opening = point.committed_jump[0];
+        run.opening.push_back(opening);
+        run.step_dissipation.push_back(result.dissipation);
+        run.path_increment.push_back(result.path_increment);
+        run.constraint.push_back(result.constraint);
+        if (-result.load_factor >= total_pull)
+          {
+            run.finished = true;
+            break;
+          }
+      }
+    run.dissipated =
+      bar.model->interface_work() - bar.model->interface_elastic_energy();
+    return run;
+  }
+
+} // namespace
+
+namespace
+{
+  // The closed form at crack opening w: the law's normal traction and the
+  // end displacement sigma L / E' + w.
+  struct Analytic
+  {
+    double u_p, L_I;
+    double
+    stress(const double w) const
+    {
+      if (w <= u_p)
+        return k_n * w * std::exp(-w / u_p);
+      const double damage = std::min(1., (w - u_p) / L_I);
+      return f_t * CohesiveLaw::SofteningFunction::chi(damage);
+    }
+    double
+    end_displacement(const double w) const
+    {
+      return stress(w) * 2 * a / E_plane + w;
+    }
+  };
+
+  Analytic
+  analytic()
+  {
+    const auto  materials  = rock(k_n * 1e-9, f_t * 1e-6);
+    const auto &properties = materials.interface_properties(1);
+    return {properties.peak_opening(), properties.mode_I_softening_length()};
+  }
+
+  // Checks every step of a run against the closed form at its opening;
+  // returns the largest errors in stress (of f_t) and in end displacement.
+  std::pair<double, double>
+  compare_with_closed_form(const BarRun &run)
+  {
+    const Analytic closed       = analytic();
+    double         stress_error = 0., displacement_error = 0.;
+    for (unsigned int i = 0; i < run.stress.size(); ++i)
+      {
+        const double w = run.opening[i];
+        stress_error =
+          std::max(stress_error,
+                   std::abs(run.stress[i] - closed.stress(w)) / f_t);
+        displacement_error = std::max(displacement_error,
+                                      std::abs(run.end_displacement[i] -
+                                               closed.end_displacement(w)) /
+                                        closed.end_displacement(w));
+      }
+    return {stress_error, displacement_error};
+  }
+
+  // Whether the run went back on itself: the end displacement decreased
+  // while the stress fell (the snap-back branch).
+  bool
+  traced_snap_back(const BarRun &run)
+  {
+    for (unsigned int i = 1; i < run.stress.size(); ++i)
+      if (run.end_displacement[i] < run.end_displacement[i - 1] - 1e-12 &&
+          run.stress[i] < run.stress[i - 1])
+        return true;
+    return false;
+  }
+} // namespace
+
+TEST(PathFollowing, TheBarSnapsBack)
+{
+  // L = 2 mm against the snap-back length 1.2688 E' G / f_t^2.
+  const auto   materials  = rock(k_n * 1e-9, f_t * 1e-6);
+  const auto  &properties = materials.interface_properties(1);
+  const double snap_back_length =
+    E_plane / (2.0402 * f_t / properties.mode_I_softening_length());
+  std::cout << "snap-back length " << snap_back_length << " m, bar " << 2 * a
+            << " m" << std::endl;
+  EXPECT_GT(2 * a, 2 * snap_back_length);
+}
+
+TEST(PathFollowing, DisplacementControlStopsAtTheVerticalTangent)
+{
+  Solvers::PathFollowingParameters parameters;
+  parameters.constraint = Constraint::displacement;
+  const BarRun run      = pull_bar(parameters, 2e-5, 200);
+  ASSERT_FALSE(run.finished);
+  ASSERT_FALSE(run.stress.empty());
+  const double last = run.stress.back();
+  std::cout << "stopped at " << last * 1e-6 << " MPa after "
+            << run.stress.size() << " steps" << std::endl;
+  // It stops near the peak (the tangent is vertical just past it) and every
+  // step so far is on the closed form.
+  EXPECT_GT(last, 0.95 * f_t);
+  const auto [stress_error, displacement_error] = compare_with_closed_form(run);
+  EXPECT_LT(stress_error, 1e-6);
+  EXPECT_LT(displacement_error, 1e-6);
+}
+
+TEST(PathFollowing, AutomaticSwitchTracesTheSnapBackAndDissipatesTheLawsWork)
+{
+  Solvers::PathFollowingParameters parameters;
+  parameters.constraint          = Constraint::automatic;
+  const double work              = analytic().L_I * f_t * 0.386307 * a;
+  parameters.maximum_dissipation = work / 40;
+  const BarRun run               = pull_bar(parameters, 2e-5, 400);
+  ASSERT_TRUE(run.finished);
+  EXPECT_TRUE(traced_snap_back(run));
+  unsigned int n_dissipation = 0;
+  double       summed        = 0.;
+  for (unsigned int i = 0; i < run.stress.size(); ++i)
+    {
+      summed += run.step_dissipation[i];
+      if (run.constraint[i] == Constraint::dissipation)
+        {
+          ++n_dissipation;
+          // The constraint holds: each step dissipates what it prescribes.
+          EXPECT_NEAR(run.step_dissipation[i],
+                      run.path_increment[i],
+                      1e-5 * run.path_increment[i]);
+        }
+    }
+  const auto [stress_error, displacement_error] = compare_with_closed_form(run);
+  std::cout << run.stress.size() << " steps, " << n_dissipation
+            << " under dissipation control; largest error in stress "
+            << stress_error << " f_t, in end displacement "
+            << displacement_error << "; dissipated " << run.dissipated
+            << " J/m, summed over the steps " << summed
+            << ", law's work to separation " << run.work_to_separation
+            << std::endl;
+  EXPECT_GT(n_dissipation, 20u);
+  EXPECT_LT(stress_error, 0.01);
+  EXPECT_LT(displacement_error, 0.01);
+  // Energy: the steps add up to the interfaces' dissipated energy, and that
+  // is the law's work to full separation (all of it: a broken interface
+  // stores nothing).
+  EXPECT_NEAR(summed, run.dissipated, 0.01 * run.dissipated);
+  EXPECT_NEAR(run.dissipated,
+              run.work_to_separation,
+              0.01 * run.work_to_separation);
+  EXPECT_LT(std::abs(run.stress.back()), 1e-6 * f_t);
+}
+
+TEST(PathFollowing, CrisfieldArcLengthFollowsTheSameCurve)
+{
+  Solvers::PathFollowingParameters parameters;
+  parameters.constraint = Constraint::crisfield;
+  const BarRun run      = pull_bar(parameters, 2e-5, 300);
+  ASSERT_GT(run.stress.size(), 5u);
+  const auto [stress_error, displacement_error] = compare_with_closed_form(run);
+  double lowest                                 = f_t;
+  for (const double s : run.stress)
+    lowest = std::min(lowest, s);
+  std::cout << "Crisfield: " << run.stress.size() << " steps, "
+            << (run.finished ? "to the end" : "stopped")
+            << (traced_snap_back(run) ? ", through the snap-back" : "")
+            << ", lowest stress " << lowest * 1e-6 << " MPa; errors "
+            << stress_error << " f_t, " << displacement_error << std::endl;
+  // The bar is small enough for the global norm to see the crack: it
+  // follows the snap-back, on the closed form, until the bar is broken.
+  EXPECT_TRUE(traced_snap_back(run));
+  EXPECT_LT(lowest, 0.01 * f_t);
+  EXPECT_LT(stress_error, 0.01);
+  EXPECT_LT(displacement_error, 0.01);
+}
+
+TEST(PathFollowing, PlatenLoadIsTheDerivativeOfTheResidual)
+{
+  for (const auto platens : {Model::ModelParameters::PlatenCondition::bonded,
+                             Model::ModelParameters::PlatenCondition::contact})
+    {
+      Specimen specimen(2, 3, 1e-3, rock(2.3e5, 30), platens, 0.3);
+      specimen.step_to(2e-6);
+      auto &model = *specimen.model;
+      // A state off equilibrium, with the platen pressed in further.
+      Model::VectorType u = specimen.u;
+      model.set_platen_shortening(3e-6);
+      model.apply_boundary_values(u);
+      model.assemble(u, true);
+      const Model::VectorType rhs = model.right_hand_side(),
+                              q   = model.platen_load();
+      const double h              = 1e-11;
+      model.set_platen_shortening(3e-6 + h);
+      model.apply_boundary_values(u);
+      model.assemble(u, false);
+      Model::VectorType difference = model.right_hand_side();
+      difference -= rhs;
+      difference /= h;
+      Model::VectorType error = difference;
+      error -= q;
+      std::cout << "|q| " << q.l2_norm() << ", |q - finite difference| "
+                << error.l2_norm() << std::endl;
+      EXPECT_GT(q.l2_norm(), 0.);
+      EXPECT_LT(error.l2_norm(), 1e-4 * q.l2_norm());
+    }
+}
+
+TEST(PathFollowing, BadParametersAreNamed)
+{
+  const auto parse = [](const std::string &text) {
+    dealii::ParameterHandler prm;
+    Solvers::PathFollowingParameters::declare_parameters(prm);
+    prm.parse_input_from_string(text);
+    Solvers::PathFollowingParameters parameters;
+    parameters.parse_parameters(prm);
+  };
+  const auto message = [&](const std::string &text) -> std::string {
+    try
+      {
+        parse(text);
+      }
+    catch (const InputError &error)
+      {
+        return error.what();
+      }
+    return "";
+  };
+  EXPECT_NE(message("subsection Path following\n set Constraint = "
+                    "dissipation\nend\n")
+              .find("Dissipation increment (J/m)"),
+            std::string::npos);
+  EXPECT_NE(message("subsection Path following\n set Constraint tolerance = "
+                    "2\nend\n")
+              .find("Constraint tolerance"),
+            std::string::npos);
+  EXPECT_NE(message("subsection Path following\n set Minimum dissipation "
+                    "increment (J/m) = 2\n set Maximum dissipation increment "
+                    "(J/m) = 1\nend\n")
+              .find("Minimum dissipation"),
+            std::string::npos);
+  // A misspelt constraint is refused by the pattern, with the choices.
+  EXPECT_THROW(parse("subsection Path following\n set Constraint = arc\nend\n"),
+               std::exception);
+}
