@@ -162,3 +162,27 @@ add_test(NAME cli.displacement_control_stops_at_snap_back
 set_tests_properties(cli.displacement_control_stops_at_snap_back PROPERTIES
   FIXTURES_REQUIRED snapback_bar
   PASS_REGULAR_EXPRESSION "axial stress +-23\\.[1-4][0-9]* MPa  Newton [0-9]+\n(displacement control: Newton fails[^\n]*\n)+Stopped at platen displacement [^\n]*snap-back[^\n]*Every accepted step is in statistics.csv")
+
+# Issue 6 and 5: a small Brazilian disc (44 grains). The implicit solver
+# traces it through the peak to 50 % post-peak (snap-backs under dissipation
+# control); the explicit solver loads it past the peak; same peak within 3 %.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/output/test_brazilian_implicit
+                    ${CMAKE_BINARY_DIR}/output/test_brazilian_explicit)
+add_test(NAME cli.brazilian_implicit_post_peak
+  COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_brazilian_small.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.brazilian_implicit_post_peak PROPERTIES
+  FIXTURES_SETUP brazilian_implicit
+  PASS_REGULAR_EXPRESSION "\\[dissipation [^\n]*\n.*Stopped post-peak: the axial stress [0-9.]+ MPa is below 0.5 of the peak")
+add_test(NAME cli.brazilian_explicit_past_peak
+  COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_brazilian_small_explicit.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.brazilian_explicit_past_peak PROPERTIES
+  FIXTURES_SETUP brazilian_explicit)
+add_test(NAME cli.brazilian_same_peak
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/compare_peaks.sh 0.03
+          output/test_brazilian_implicit/statistics.csv
+          output/test_brazilian_explicit/statistics.csv
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.brazilian_same_peak PROPERTIES
+  FIXTURES_REQUIRED "brazilian_implicit;brazilian_explicit")

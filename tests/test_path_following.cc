@@ -37,7 +37,7 @@ namespace
   struct BarRun
   {
     std::vector<double> end_displacement, stress, opening, step_dissipation,
-      path_increment;
+      step_release, path_increment;
     std::vector<Constraint> constraint;
     double                  dissipated = 0., work_to_separation = 0.;
     bool                    finished = false;
@@ -74,6 +74,7 @@ namespace
             opening = point.committed_jump[0];
         run.opening.push_back(opening);
         run.step_dissipation.push_back(result.dissipation);
+        run.step_release.push_back(result.energy_release);
         run.path_increment.push_back(result.path_increment);
         run.constraint.push_back(result.constraint);
         if (-result.load_factor >= total_pull)
@@ -82,8 +83,7 @@ namespace
             break;
           }
       }
-    run.dissipated =
-      bar.model->interface_work() - bar.model->interface_elastic_energy();
+    run.dissipated = bar.model->dissipated_energy();
     return run;
   }
 
@@ -193,15 +193,16 @@ TEST(PathFollowing, AutomaticSwitchTracesTheSnapBackAndDissipatesTheLawsWork)
   ASSERT_TRUE(run.finished);
   EXPECT_TRUE(traced_snap_back(run));
   unsigned int n_dissipation = 0;
-  double       summed        = 0.;
+  double       summed = 0., released = 0.;
   for (unsigned int i = 0; i < run.stress.size(); ++i)
     {
       summed += run.step_dissipation[i];
+      released += run.step_release[i];
       if (run.constraint[i] == Constraint::dissipation)
         {
           ++n_dissipation;
-          // The constraint holds: each step dissipates what it prescribes.
-          EXPECT_NEAR(run.step_dissipation[i],
+          // The constraint holds: each step releases what it prescribes.
+          EXPECT_NEAR(run.step_release[i],
                       run.path_increment[i],
                       1e-5 * run.path_increment[i]);
         }
@@ -211,9 +212,9 @@ TEST(PathFollowing, AutomaticSwitchTracesTheSnapBackAndDissipatesTheLawsWork)
             << " under dissipation control; largest error in stress "
             << stress_error << " f_t, in end displacement "
             << displacement_error << "; dissipated " << run.dissipated
-            << " J/m, summed over the steps " << summed
-            << ", law's work to separation " << run.work_to_separation
-            << std::endl;
+            << " J/m, summed over the steps " << summed << ", released "
+            << released << ", law's work to separation "
+            << run.work_to_separation << std::endl;
   EXPECT_GT(n_dissipation, 20u);
   EXPECT_LT(stress_error, 0.01);
   EXPECT_LT(displacement_error, 0.01);
@@ -221,6 +222,9 @@ TEST(PathFollowing, AutomaticSwitchTracesTheSnapBackAndDissipatesTheLawsWork)
   // is the law's work to full separation (all of it: a broken interface
   // stores nothing).
   EXPECT_NEAR(summed, run.dissipated, 0.01 * run.dissipated);
+  // Broken, the interface holds nothing: all the energy the constraint
+  // measured was dissipated.
+  EXPECT_NEAR(released, run.dissipated, 0.01 * run.dissipated);
   EXPECT_NEAR(run.dissipated,
               run.work_to_separation,
               0.01 * run.work_to_separation);

@@ -198,7 +198,8 @@ namespace grainczm
                       std::array<Number, dim>       &traction,
                       History<dim>                  &updated,
                       double                        &damage,
-                      Number                        &stored_energy) const
+                      Number                        &stored_energy,
+                      Number &frictional_dissipation) const
     {
       using std::exp;
       using std::sqrt;
@@ -301,17 +302,13 @@ namespace grainczm
       // carries the whole section, cracked or not.
       traction[0] = value(u) > 0 ? sigma_cohesive : Number(-sigma_c);
 
-      // Recoverable energy of a damaged point (Response::stored_energy):
-      // the cohesive part unloads along its secant, the closure is elastic.
-      const bool damaged = committed.max_damage > 0 || value(D) > 0;
-      stored_energy      = 0.;
-      if (damaged)
-        {
-          stored_energy = value(u) > 0 ? Number(0.5 * sigma_cohesive * u) :
-                                         closure_energy(Number(-u));
-          for (unsigned int i = 1; i < dim; ++i)
-            stored_energy += 0.5 * tau_cohesive[i - 1] * jump[i];
-        }
+      // Secant energy (Response::stored_energy): the cohesive part along
+      // its secant, the closure's integral (elastic).
+      stored_energy = value(u) > 0 ? Number(0.5 * sigma_cohesive * u) :
+                                     closure_energy(Number(-u));
+      for (unsigned int i = 1; i < dim; ++i)
+        stored_energy += 0.5 * tau_cohesive[i - 1] * jump[i];
+      frictional_dissipation = 0.;
 
       // Residual Coulomb friction on the damaged fraction 1 - chi(D):
       // elastic predictor with the shear stiffness, return to f_res. Its
@@ -356,6 +353,10 @@ namespace grainczm
               // plastic slip is not.
               stored_energy += weight_damaged * 0.5 * tau_friction[i - 1] *
                                tau_friction[i - 1] / k_s;
+              const Number plastic_slip = jump[i] - tau_friction[i - 1] / k_s;
+              frictional_dissipation +=
+                weight_damaged * tau_friction[i - 1] *
+                (plastic_slip - committed.frictional_slip[i - 1]);
             }
         }
       else
@@ -368,6 +369,8 @@ namespace grainczm
             traction[i] = tau_cohesive[i - 1];
         }
 
+      updated.on_damage_surface =
+        value(D_trial) > 0 && value(D_trial) >= committed.max_damage;
       updated.max_damage     = std::max(committed.max_damage, value(D));
       updated.mode_I_peaked  = committed.mode_I_peaked || value(D_I) > 0;
       updated.mode_II_peaked = committed.mode_II_peaked || value(D_II) > 0;
@@ -384,18 +387,21 @@ namespace grainczm
         jump_ad[d] = ADNumber<dim>(dim, d, jump[d]);
       Response<dim> response;
       response.history = committed;
-      ADNumber<dim> stored;
+      ADNumber<dim> stored, friction;
       compute(jump_ad,
               committed,
               traction_ad,
               response.history,
               response.damage,
-              stored);
-      response.stored_energy = stored.val();
+              stored,
+              friction);
+      response.stored_energy          = stored.val();
+      response.frictional_dissipation = friction.val();
       for (unsigned int i = 0; i < dim; ++i)
         {
-          response.stored_energy_gradient[i] = stored.dx(i);
-          response.traction[i]               = traction_ad[i].val();
+          response.stored_energy_gradient[i]          = stored.dx(i);
+          response.frictional_dissipation_gradient[i] = friction.dx(i);
+          response.traction[i]                        = traction_ad[i].val();
           for (unsigned int j = 0; j < dim; ++j)
             response.tangent[i][j] = traction_ad[i].dx(j);
         }
@@ -407,16 +413,25 @@ namespace grainczm
     Law<dim>::traction(const dealii::Tensor<1, dim> &jump,
                        const History<dim>           &committed,
                        History<dim>                 &updated,
-                       double                       *stored_energy) const
+                       double                       *stored_energy,
+                       double *frictional_dissipation) const
     {
       std::array<double, dim> jump_array, traction_array;
       for (unsigned int d = 0; d < dim; ++d)
         jump_array[d] = jump[d];
       updated = committed;
-      double damage, stored;
-      compute(jump_array, committed, traction_array, updated, damage, stored);
+      double damage, stored, friction;
+      compute(jump_array,
+              committed,
+              traction_array,
+              updated,
+              damage,
+              stored,
+              friction);
       if (stored_energy)
         *stored_energy = stored;
+      if (frictional_dissipation)
+        *frictional_dissipation = friction;
       dealii::Tensor<1, dim> result;
       for (unsigned int d = 0; d < dim; ++d)
         result[d] = traction_array[d];

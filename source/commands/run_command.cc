@@ -304,8 +304,7 @@ namespace grainczm
                                        model.interface_work(),
                                        model.grain_energy(u) +
                                          model.interface_elastic_energy(),
-                                       model.interface_work() -
-                                         model.interface_elastic_energy()};
+                                       model.dissipated_energy()};
         for (const unsigned int count : model.crack_state_counts())
           row.push_back(count);
         return row;

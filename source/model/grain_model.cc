@@ -253,6 +253,7 @@ namespace grainczm
                       node.top =
                         id == Geometry::BoundaryPart::top ||
                         (id == Geometry::BoundaryPart::rim && node.y0 > middle);
+                      disc = disc || id == Geometry::BoundaryPart::rim;
                     }
                 }
           for (auto &entry : nodes)
@@ -643,8 +644,23 @@ namespace grainczm
           ModelParameters::PlatenCondition::contact)
         {
           // The platens act through contact forces; without friction one
-          // node is held in x so that the specimen cannot slide away.
-          if (parameters.platen_friction == 0.)
+          // node is held in x so that the specimen cannot slide away. A
+          // disc touches each platen at one node: both are held in x (they
+          // lie on the loading axis, where the symmetric solution has
+          // u_x = 0), or the disc could spin about them.
+          if (disc)
+            {
+              const auto [lowest, highest] = std::minmax_element(
+                contact_nodes.begin(),
+                contact_nodes.end(),
+                [&](const ContactNode &a, const ContactNode &b) {
+                  return lowest_then_leftmost(Point<dim>(a.x0, a.y0),
+                                              Point<dim>(b.x0, b.y0));
+                });
+              prescribe(lowest->dof_x, 0.);
+              prescribe(highest->dof_x, 0.);
+            }
+          else if (parameters.platen_friction == 0.)
             {
               const auto lowest = std::min_element(
                 contact_nodes.begin(),
@@ -708,8 +724,11 @@ namespace grainczm
                                              VectorType  &u) const
     {
       // Axial only: a lateral expansion would start every platen node
-      // sliding against its committed friction anchor.
-      const double strain = shortening / specimen_height;
+      // sliding against its committed friction anchor. A disc gets nine
+      // tenths of it, so that both of its single contact nodes start
+      // pressed (the full strain would leave the top one just touching,
+      // and the disc free to float off it).
+      const double strain = (disc ? 0.9 : 1.) * shortening / specimen_height;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const unsigned int v : cell->vertex_indices())
@@ -760,6 +779,7 @@ namespace grainczm
         dissipation_ghost.trilinos_vector().PutScalar(0.);
       double *g_local         = dissipation_ghost.trilinos_vector()[0];
       trial_dissipation_local = 0.;
+      trial_release_local     = 0.;
 
       // Interfaces: the law at every point this process evaluates, the jump
       // in the local frame.
@@ -783,35 +803,61 @@ namespace grainczm
           if (with_tangent)
             response = laws[point.law].evaluate(jump, point.committed);
           else
-            response.traction = laws[point.law].traction(
-              jump, point.committed, response.history, &response.stored_energy);
+            response.traction =
+              laws[point.law].traction(jump,
+                                       point.committed,
+                                       response.history,
+                                       &response.stored_energy,
+                                       &response.frictional_dissipation);
           point.trial               = response.history;
           point.trial_jump          = jump;
           point.trial_traction      = response.traction;
           point.trial_stored_energy = response.stored_energy;
           // Dissipation since the committed state (see
-          // trial_dissipation_increment()): work minus recoverable energy
-          // on a damaged point, nothing on an intact (reversible) one.
-          const bool     trial_damaged = response.history.max_damage > 0;
-          Tensor<1, dim> dissipation_gradient; // local frame, per weight
-          if (trial_damaged)
+          // trial_dissipation_increment()) and the energy release of path
+          // following with its gradient in the local frame (see
+          // trial_energy_release()).
+          const bool trial_damaged = response.history.max_damage > 0;
+          // (On the damage surface: at the committed state itself too, so
+          // that the constraint's gradient is there at a step's start.)
+          const bool     growing = response.history.on_damage_surface;
+          Tensor<1, dim> dissipation_gradient;
+          point.trial_dissipation = 0.;
+          double release          = 0.;
+          if (trial_damaged && !growing)
             {
+              // Damage stays: the cohesive part unloads or reloads along its
+              // secant and the closure is elastic; only friction slips.
+              point.trial_dissipation =
+                point.weight * response.frictional_dissipation;
+              release = point.trial_dissipation;
+              if (with_tangent)
+                dissipation_gradient = response.frictional_dissipation_gradient;
+            }
+          else
+            {
+              // Work minus the change of secant energy.
               const Tensor<1, dim> step = jump - point.committed_jump;
               const double         work =
-                point.work +
                 point.weight * 0.5 *
-                  ((point.committed_traction + response.traction) * step);
-              trial_dissipation_local +=
-                work - point.weight * response.stored_energy;
-              if (point.committed.max_damage > 0)
-                trial_dissipation_local -=
-                  point.work - point.weight * point.committed_stored_energy;
+                ((point.committed_traction + response.traction) * step);
+              release = work + point.weight * (point.committed_stored_energy -
+                                               response.stored_energy);
+              // Dissipated: as released, except that a point softening for
+              // the first time had all its work recoverable until now.
+              if (growing)
+                point.trial_dissipation =
+                  point.committed.max_damage > 0 ?
+                    release :
+                    work + point.work - point.weight * response.stored_energy;
               if (with_tangent)
                 dissipation_gradient =
                   0.5 * (point.committed_traction + response.traction) +
                   0.5 * transpose(response.tangent) * step -
                   response.stored_energy_gradient;
             }
+          trial_release_local += release;
+          trial_dissipation_local += point.trial_dissipation;
           const Tensor<1, dim> dissipation_force =
             point.weight * transpose(point.rotation) * dissipation_gradient;
           const Tensor<1, dim> force =
@@ -832,7 +878,7 @@ namespace grainczm
                   f_local[side == 0 ? point.ghost_a[k][c] :
                                       point.ghost_b[k][c]] +=
                     factor[i] * force[c];
-                  if (with_tangent && trial_damaged)
+                  if (with_tangent)
                     g_local[side == 0 ? point.ghost_a[k][c] :
                                         point.ghost_b[k][c]] +=
                       factor[i] * dissipation_force[c];
@@ -1028,6 +1074,7 @@ namespace grainczm
             point.committed_jump          = point.trial_jump;
             point.committed_traction      = point.trial_traction;
             point.committed_stored_energy = point.trial_stored_energy;
+            point.dissipated += point.trial_dissipation;
           }
       for (auto &node : contact_nodes)
         if (node.owned)
@@ -1055,12 +1102,17 @@ namespace grainczm
     double
     GrainModel<dim>::interface_elastic_energy() const
     {
+      return interface_work() - dissipated_energy();
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::dissipated_energy() const
+    {
       double local = 0;
       for (const auto &point : points)
         if (point.owned)
-          local += point.committed.max_damage > 0 ?
-                     point.weight * point.committed_stored_energy :
-                     point.work;
+          local += point.dissipated;
       return sum(local);
     }
 
@@ -1072,8 +1124,15 @@ namespace grainczm
     }
 
     template <int dim>
+    double
+    GrainModel<dim>::trial_energy_release() const
+    {
+      return sum(trial_release_local);
+    }
+
+    template <int dim>
     const VectorType &
-    GrainModel<dim>::dissipation_gradient() const
+    GrainModel<dim>::energy_release_gradient() const
     {
       return dissipation_gradient_vector;
     }

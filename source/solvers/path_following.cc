@@ -204,7 +204,14 @@ namespace grainczm
       step.linear_iterations += result.linear_iterations;
       step.path_increment = increment;
       if (!result.converged)
-        return "Newton fails";
+        {
+          std::ostringstream reason;
+          reason << "Newton fails (relative residual "
+                 << result.residuals.front() << " -> "
+                 << result.residuals.back() << " in " << result.iterations
+                 << " iterations)";
+          return reason.str();
+        }
       // Newton may converge on the far side of a snap-back (the broken
       // branch at the same platen position): a continuous path cannot
       // lose that much force in one small step.
@@ -237,9 +244,10 @@ namespace grainczm
                  nullptr;
       };
       const bool        dissipation = constraint == Constraint::dissipation;
-      Model::VectorType x_r = model.create_vector(), x_f = x_r, increment = x_r;
-      double            load = lambda;
-      step.path_increment    = target;
+      Model::VectorType x_r = model.create_vector(), x_f = x_r, increment = x_r,
+                        start = x_r;
+      double load             = lambda;
+      step.path_increment     = target;
       for (unsigned int iteration = 0;; ++iteration)
         {
           model.set_platen_shortening(load);
@@ -255,7 +263,7 @@ namespace grainczm
             model.right_hand_side().l2_norm() / model.force_scale();
           // The constraint phi and its tolerance.
           const double phi           = dissipation ?
-                                         model.trial_dissipation_increment() - target :
+                                         model.trial_energy_release() - target :
                                          increment.norm_sqr() - target * target;
           const double phi_tolerance = parameters.constraint_tolerance *
                                        (dissipation ? target : target * target);
@@ -282,7 +290,7 @@ namespace grainczm
           if (dissipation)
             {
               // phi + h.(x_r + d_load x_f) = 0, h = d(dissipation)/du.
-              const auto  &h           = model.dissipation_gradient();
+              const auto  &h           = model.energy_release_gradient();
               const double h_f         = h * x_f;
               const double denominator = std::abs(h_f);
               if (!(denominator > 1e-14 * h.l2_norm() * x_f.l2_norm()) ||
@@ -315,9 +323,46 @@ namespace grainczm
               };
               d_load = alignment(root_1) >= alignment(root_2) ? root_1 : root_2;
             }
-          trial += x_r;
-          trial.add(d_load, x_f);
-          load += d_load;
+          // Backtracking on the merit (|r| / scale)^2 + (phi / tolerance
+          // scale)^2: the full correction whenever it lowers the merit;
+          // interface points and contact nodes that switch state otherwise
+          // make the bordered iteration cycle between two states.
+          const double merit =
+            residual * residual +
+            phi * phi / (phi_tolerance * phi_tolerance) *
+              (newton_parameters.tolerance * newton_parameters.tolerance);
+          start               = trial;
+          const double from   = load;
+          double       length = 1.;
+          for (unsigned int halving = 0;; ++halving)
+            {
+              trial = start;
+              trial.add(length, x_r);
+              trial.add(length * d_load, x_f);
+              load = from + length * d_load;
+              if (halving == newton_parameters.max_line_search_halvings)
+                break;
+              model.set_platen_shortening(load);
+              model.apply_boundary_values(trial);
+              {
+                const auto scope = timed("assembly of the residual");
+                model.assemble(trial, false);
+              }
+              const double r =
+                model.right_hand_side().l2_norm() / model.force_scale();
+              increment = trial;
+              increment -= u;
+              model.distribute_correction(increment);
+              const double p = dissipation ?
+                                 model.trial_energy_release() - target :
+                                 increment.norm_sqr() - target * target;
+              if (r * r + p * p / (phi_tolerance * phi_tolerance) *
+                            (newton_parameters.tolerance *
+                             newton_parameters.tolerance) <
+                  merit)
+                break;
+              length /= 2;
+            }
         }
     }
 
@@ -329,6 +374,7 @@ namespace grainczm
     {
       step.converged      = true;
       step.dissipation    = model.trial_dissipation_increment();
+      step.energy_release = model.trial_energy_release();
       step.load_increment = model.platen_shortening() - lambda;
       last_increment      = trial;
       last_increment -= u;
@@ -402,8 +448,7 @@ namespace grainczm
               // what the interfaces have dissipated so far if none is set.
               if (dissipation_increment == 0.)
                 {
-                  const double so_far =
-                    model.interface_work() - model.interface_elastic_energy();
+                  const double so_far = model.dissipated_energy();
                   if (!(so_far > 0))
                     break;
                   start_dissipation_control(0.01 * so_far);

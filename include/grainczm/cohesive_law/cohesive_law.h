@@ -54,6 +54,9 @@ namespace grainczm
       /// Whether the tensile (D_I > 0) / shear (D_II > 0) peak was passed.
       bool mode_I_peaked  = false;
       bool mode_II_peaked = false;
+      /// Whether the state lies on the damage surface (damaged, and the
+      /// damage grows as the jump moves on outward) rather than inside it.
+      bool on_damage_surface = false;
 
       CrackState
       crack_state() const;
@@ -69,17 +72,23 @@ namespace grainczm
       /// Damage D in force for this jump (>= history's previous value).
       double damage;
       /**
-       * Energy per unit area the point would give back if unloaded now,
-       * for a damaged point (for an intact one the pre-peak is reversible
-       * and everything done on it is recoverable, so it is not computed):
-       * the cohesive part along its secant, 1/2 t_c . jump; the Bandis
-       * closure's integral when closed; the elastic part of the residual
-       * friction spring, (1 - chi) |tau_f|^2 / (2 k_s) [J/m^2].
-       * Work minus this is the dissipation (doc/path_following.md).
+       * Secant energy per unit area: what the point would give back if it
+       * unloaded along its secant now. The cohesive part 1/2 t_c . jump;
+       * the Bandis closure's integral when closed; the elastic part of the
+       * residual friction spring, (1 - chi) |tau_f|^2 / (2 k_s) [J/m^2].
+       * For a damaged point this is its recoverable energy (the law unloads
+       * along the secant); an intact point's pre-peak is reversible and
+       * recovers all its work, so for it this only feeds the energy
+       * release of path following (doc/path_following.md).
        */
       double stored_energy = 0.;
       /// d stored_energy / d jump [Pa].
       dealii::Tensor<1, dim> stored_energy_gradient;
+      /// Energy per area the residual friction dissipates from the committed
+      /// state to this jump: (1 - chi) tau_f . (plastic slip - committed
+      /// plastic slip) [J/m^2], and its derivative [Pa].
+      double                 frictional_dissipation = 0.;
+      dealii::Tensor<1, dim> frictional_dissipation_gradient;
     };
 
     template <int dim>
@@ -94,12 +103,14 @@ namespace grainczm
                const History<dim>           &committed) const;
 
       /// Traction and updated history only (explicit solver, cheaper);
-      /// the stored energy (see Response) into @p stored_energy if given.
+      /// the stored energy and the frictional dissipation (see Response)
+      /// where pointers are given.
       dealii::Tensor<1, dim>
       traction(const dealii::Tensor<1, dim> &jump,
                const History<dim>           &committed,
                History<dim>                 &updated,
-               double                       *stored_energy = nullptr) const;
+               double                       *stored_energy = nullptr,
+               double *frictional_dissipation              = nullptr) const;
 
       const InterfaceProperties &
       properties() const;
@@ -112,7 +123,8 @@ namespace grainczm
               std::array<Number, dim>       &traction,
               History<dim>                  &updated,
               double                        &damage,
-              Number                        &stored_energy) const;
+              Number                        &stored_energy,
+              Number                        &frictional_dissipation) const;
 
       template <typename Number>
       Number

@@ -109,6 +109,9 @@ namespace grainczm
       double                    work = 0.; ///< done on it so far [J/m]
       /// Recoverable energy per area of a damaged point (Response) [J/m^2].
       double committed_stored_energy = 0., trial_stored_energy = 0.;
+      /// Energy dissipated on it so far (committed) and in the trial step
+      /// (see GrainModel::trial_dissipation_increment()) [J/m].
+      double dissipated = 0., trial_dissipation = 0.;
     };
 
     /// A specimen node that a rigid platen can touch (node-to-plane).
@@ -237,11 +240,13 @@ namespace grainczm
       double
       interface_work() const;
 
-      /// Energy the interfaces would give back on unloading (committed): an
-      /// intact point is reversible, so all the work done on it; a damaged
-      /// one its CohesiveLaw::Response::stored_energy (secant cohesive
-      /// part, Bandis closure, elastic part of the friction spring) [J/m].
-      /// interface_work() minus this is the dissipated energy.
+      /// Energy the interfaces have dissipated so far (committed): the sum
+      /// of the accepted steps' trial_dissipation_increment() [J/m].
+      double
+      dissipated_energy() const;
+
+      /// The rest of the interfaces' work, interface_work() -
+      /// dissipated_energy(): what they hold elastically (committed) [J/m].
       double
       interface_elastic_energy() const;
 
@@ -271,19 +276,36 @@ namespace grainczm
 
       /**
        * Energy the interfaces dissipate between the committed state and
-       * the last assembled one [J/m]: work minus the change of recoverable
-       * energy, over the damaged points (an intact point is reversible).
-       * It is the quantity of the dissipation-based arc-length constraint
-       * and adds up, step by step, to interface_work() -
-       * interface_elastic_energy(). Collective.
+       * the last assembled one [J/m], summed over the points: on a point
+       * whose damage grows, the work done on it less the change of its
+       * recoverable energy (CohesiveLaw::Response::stored_energy; an intact
+       * point's work is all recoverable); on a damaged point whose damage
+       * stays, the residual friction's plastic work; nothing on an intact
+       * point (the pre-peak is reversible). The quantity of the
+       * dissipation-based arc-length constraint; it accumulates into
+       * dissipated_energy(). Collective.
        */
       double
       trial_dissipation_increment() const;
 
-      /// d trial_dissipation_increment() / du at the last assembly with
-      /// tangent (zero on the prescribed DoFs) [N/m].
+      /**
+       * Energy released from the committed state to the last assembled
+       * one, the quantity the dissipation-based arc-length constraint
+       * prescribes [J/m]: over the points, the work done less the change of
+       * secant energy (CohesiveLaw::Response::stored_energy), except on a
+       * damaged point whose damage stays, where it is the residual
+       * friction's plastic work. It differs from the dissipation only on
+       * intact points, by the pre-peak's secant loss, which the dissipation
+       * counts when they start to soften; unlike the dissipation it is
+       * continuous there, which the constraint needs. Collective.
+       */
+      double
+      trial_energy_release() const;
+
+      /// d trial_energy_release() / du at the last assembly with tangent
+      /// (zero on the prescribed DoFs) [N/m].
       const VectorType &
-      dissipation_gradient() const;
+      energy_release_gradient() const;
 
       /// d(right_hand_side()) / d(platen shortening) at the last assembly
       /// with tangent: the load vector f-hat of path following [N/m^2].
@@ -385,13 +407,14 @@ namespace grainczm
       /// assembly), the platen load vector and its constant Dirichlet part.
       VectorType dissipation_gradient_vector, dissipation_ghost,
         platen_load_vector, dirichlet_platen_load;
-      double trial_dissipation_local = 0.;
+      double trial_dissipation_local = 0., trial_release_local = 0.;
       /// Built once: deal.II's vector assignment would build one per import.
       std::unique_ptr<Epetra_Import>     ghost_importer;
       std::vector<CohesiveLaw::Law<dim>> laws;
       std::vector<InterfacePoint<dim>>   points;
       std::vector<ContactNode>           contact_nodes;
       double                             contact_stiffness; ///< [Pa/m]
+      bool disc = false; ///< the specimen has a rim (Brazilian disc)
       std::vector<dealii::types::global_dof_index> top_y_dofs, bottom_y_dofs,
         left_x_dofs, right_x_dofs;
       double specimen_width, specimen_height, bottom_y, top_y, left_x, right_x;

@@ -72,9 +72,12 @@ namespace grainczm
       double load_increment = 0.; ///< its change in the step [m]
       /// The prescribed increment: Delta lambda [m], Delta tau [J/m] or
       /// Delta l [m], by constraint.
-      double       path_increment    = 0.;
-      double       dissipation       = 0.; ///< dissipated in the step [J/m]
-      unsigned int iterations        = 0;  ///< Newton, of the accepted try
+      double path_increment = 0.;
+      double dissipation    = 0.; ///< dissipated in the step [J/m]
+      /// Energy released in the step (the dissipation constraint's
+      /// quantity, GrainModel::trial_energy_release()) [J/m].
+      double       energy_release    = 0.;
+      unsigned int iterations        = 0; ///< Newton, of the accepted try
       unsigned int linear_iterations = 0;
       unsigned int attempts          = 0; ///< tries, cut-backs included
       /// Switches and cut-backs, one line each, for the log.
