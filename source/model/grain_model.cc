@@ -648,29 +648,17 @@ namespace grainczm
           // disc touches each platen at one node: both are held in x (they
           // lie on the loading axis, where the symmetric solution has
           // u_x = 0), or the disc could spin about them.
+          const auto [lowest, highest] = std::minmax_element(
+            contact_nodes.begin(),
+            contact_nodes.end(),
+            [&](const ContactNode &a, const ContactNode &b) {
+              return lowest_then_leftmost(Point<dim>(a.x0, a.y0),
+                                          Point<dim>(b.x0, b.y0));
+            });
+          if (disc || parameters.platen_friction == 0.)
+            prescribe(lowest->dof_x, 0.);
           if (disc)
-            {
-              const auto [lowest, highest] = std::minmax_element(
-                contact_nodes.begin(),
-                contact_nodes.end(),
-                [&](const ContactNode &a, const ContactNode &b) {
-                  return lowest_then_leftmost(Point<dim>(a.x0, a.y0),
-                                              Point<dim>(b.x0, b.y0));
-                });
-              prescribe(lowest->dof_x, 0.);
-              prescribe(highest->dof_x, 0.);
-            }
-          else if (parameters.platen_friction == 0.)
-            {
-              const auto lowest = std::min_element(
-                contact_nodes.begin(),
-                contact_nodes.end(),
-                [&](const ContactNode &a, const ContactNode &b) {
-                  return lowest_then_leftmost(Point<dim>(a.x0, a.y0),
-                                              Point<dim>(b.x0, b.y0));
-                });
-              prescribe(lowest->dof_x, 0.);
-            }
+            prescribe(highest->dof_x, 0.);
           finish_prescribed_dofs();
           return;
         }
