@@ -36,3 +36,17 @@ for f in 2 1.4 1; do
       grep -E "^Model|^Explicit|^Done"
   done
 done
+
+# Path following (issue 6) against the explicit solver on the same small
+# Brazilian disc: steps, Newton iterations and wall time, peak.
+echo
+echo "small Brazilian disc (44 grains), implicit with automatic path following, to 50 % post-peak"
+./build/grainczm run tests/cli/run_brazilian_small.prm > /dev/null
+awk -F, 'NR > 1 { n++; it += $21; if ($22 == 1) d++; if ($3 > p) p = $3 }
+  END { printf "  %d steps (%d under dissipation control), %d Newton iterations, peak P/D %.4g MPa\n", n, d, it, p / 1e6 }' \
+  output/test_brazilian_implicit/statistics.csv
+grep "^Done" output/test_brazilian_implicit/log.txt
+echo "the same disc, explicit, to just past the peak"
+./build/grainczm run tests/cli/run_brazilian_small_explicit.prm | grep -E "^Explicit|^Done"
+awk -F, 'NR > 1 { if ($3 > p) p = $3 } END { printf "  peak P/D %.4g MPa\n", p / 1e6 }' \
+  output/test_brazilian_explicit/statistics.csv
