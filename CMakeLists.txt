@@ -22,6 +22,10 @@ target_include_directories(grainczm_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(grainczm_lib PUBLIC
   GRAINCZM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 deal_ii_setup_target(grainczm_lib)
+# Eigen (Debian: libeigen3-dev): the least-squares fits of the lab
+# measurements.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(grainczm_lib Eigen3::Eigen)
 # gmsh's C++ API (Debian: libgmsh-dev) meshes the grain structures.
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)

@@ -4,7 +4,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-foreach(name test_cohesive_law test_materials test_grain_mesh test_model test_explicit test_path_following test_output)
+foreach(name test_cohesive_law test_materials test_grain_mesh test_model test_explicit test_path_following test_lab test_output)
   add_executable(${name} ${name}.cc gtest_mpi_main.cc)
   target_link_libraries(${name} grainczm_lib GTest::gtest ${GMSH_LIBRARY})
   target_include_directories(${name} PRIVATE ${GMSH_INCLUDE_DIR})

@@ -1,0 +1,158 @@
+// The laboratory measurements on synthetic curves whose answers are known:
+// the 50 % tangent, the volumetric reversal, the crack onset (both ways),
+// the Mohr-Coulomb fit, the plane-strain conversion, and bad input.
+#include <grainczm/base/exceptions.h>
+#include <grainczm/lab/measurements.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace grainczm;
+using namespace grainczm::Lab;
+
+namespace
+{
+  constexpr double MPa = 1e6;
+
+  // A compression curve: linear with E' and nu' up to sigma_ci, then the
+  // lateral strain grows faster (cracks opening) so that the volumetric
+  // strain turns at sigma_cd, a peak at 200 MPa, then softening. Tensile
+  // cracks appear from sigma_ci on.
+  LoadingCurve
+  synthetic_curve(const double E,
+                  const double nu,
+                  const double sigma_ci,
+                  const double sigma_cd)
+  {
+    LoadingCurve curve;
+    const double peak = 200 * MPa;
+    for (unsigned int i = 0; i <= 400; ++i)
+      {
+        // Pre-peak by stress, then 20 post-peak rows.
+        const double sigma =
+          i <= 380 ? peak * i / 380. : peak * (1 - 0.02 * (i - 380));
+        const double axial   = sigma / E + (i > 380 ? 1e-4 * (i - 380) : 0.);
+        double       lateral = nu * sigma / E;
+        // Extra dilatancy past sigma_ci: quadratic, so that
+        // d(eps_v)/d sigma = (1 - nu)/E - 2 k (sigma - sigma_ci) vanishes at
+        // sigma_cd.
+        const double k = (1 - nu) / E / (2 * (sigma_cd - sigma_ci));
+        if (sigma > sigma_ci)
+          lateral += k * (sigma - sigma_ci) * (sigma - sigma_ci);
+        if (i > 380)
+          lateral += 5e-4 * (i - 380);
+        curve.axial_strain.push_back(axial);
+        curve.lateral_strain.push_back(lateral);
+        curve.axial_stress.push_back(sigma);
+        curve.tensile_cracks.push_back(
+          sigma > sigma_ci ? (sigma - sigma_ci) / MPa : 0);
+        curve.shear_cracks.push_back(0);
+      }
+    return curve;
+  }
+} // namespace
+
+TEST(Lab, LineFitIsExactOnALine)
+{
+  const auto line =
+    fit_line({1e-3, 2e-3, 4e-3}, {3e8 + 2e5, 6e8 + 2e5, 12e8 + 2e5});
+  EXPECT_NEAR(line.slope, 3e11, 1e-6 * 3e11);
+  EXPECT_NEAR(line.intercept, 2e5, 1e-3 * 2e5);
+  EXPECT_LT(line.rms_residual, 1e-6 * 3e8);
+  EXPECT_THROW(fit_line({1.}, {2.}), InputError);
+  EXPECT_THROW(fit_line({1., 1.}, {2., 3.}), InputError);
+}
+
+TEST(Lab, PeakOnlyWhenTheCurveFalls)
+{
+  EXPECT_FALSE(find_peak({1., 2., 3., 4.}).found);
+  EXPECT_FALSE(find_peak({1., 2., 3., 2.95}).found); // within 5 %
+  const auto peak = find_peak({1., 3., 4., 2.});
+  EXPECT_TRUE(peak.found);
+  EXPECT_EQ(peak.index, 2u);
+  EXPECT_EQ(peak.stress, 4.);
+}
+
+TEST(Lab, TangentConstantsAtHalfThePeak)
+{
+  const double E = 64e9, nu = 1. / 3;
+  // Initiation above 60 % of the peak: the 50 % window (40-60 %) is
+  // linear, so the tangent is exact.
+  const auto curve = synthetic_curve(E, nu, 130 * MPa, 175 * MPa);
+  const auto peak  = find_peak(curve.axial_stress);
+  ASSERT_TRUE(peak.found);
+  EXPECT_NEAR(peak.stress, 200 * MPa, 1e-9 * MPa);
+  const auto apparent = tangent_constants(curve, peak.stress);
+  EXPECT_NEAR(apparent.modulus, E, 1e-6 * E);
+  EXPECT_NEAR(apparent.poisson, nu, 1e-6);
+  // Plane strain back to 3D: E' = E/(1 - nu^2), nu' = nu/(1 - nu).
+  const auto real = three_dimensional(apparent);
+  EXPECT_NEAR(real.poisson, 0.25, 1e-6);
+  EXPECT_NEAR(real.modulus, 60e9, 1e-6 * 60e9);
+}
+
+TEST(Lab, CrackThresholds)
+{
+  const double E = 64e9, nu = 1. / 3;
+  const double sigma_ci = 86 * MPa, sigma_cd = 181 * MPa;
+  const auto   curve = synthetic_curve(E, nu, sigma_ci, sigma_cd);
+  const auto   peak  = find_peak(curve.axial_stress);
+  // Volumetric reversal at sigma_cd (rows every 0.53 MPa).
+  const auto cd = crack_damage_stress(curve, peak.index);
+  ASSERT_TRUE(cd.has_value());
+  EXPECT_NEAR(*cd, sigma_cd, 1 * MPa);
+  // The seed's way: the first tensile crack.
+  const auto ci = crack_initiation_from_cracks(curve, 1);
+  ASSERT_TRUE(ci.has_value());
+  EXPECT_NEAR(*ci, sigma_ci + 1 * MPa, 1 * MPa);
+  // The lab's way: crack volumetric strain beyond 1 % of the elastic one.
+  // With the quadratic dilatancy that is where k (s - s_ci)^2 = 0.01 (1 -
+  // nu) s / E.
+  const auto ci_volumetric =
+    crack_initiation_from_volumetric_strain(curve, {E, nu}, peak.index, 0.01);
+  ASSERT_TRUE(ci_volumetric.has_value());
+  const double k = (1 - nu) / E / (2 * (sigma_cd - sigma_ci));
+  // k x^2 = 0.01 (1 - nu) (sigma_ci + x) / E, solved for x.
+  const double a = k, b = -0.01 * (1 - nu) / E, c = b * sigma_ci;
+  const double x = (-b + std::sqrt(b * b - 4 * a * c)) / (2 * a);
+  EXPECT_NEAR(*ci_volumetric, sigma_ci + x, 1 * MPa);
+  // A curve still compacting at its end has no reversal.
+  auto rising = curve;
+  for (auto &l : rising.lateral_strain)
+    l = 0;
+  EXPECT_FALSE(crack_damage_stress(rising, rising.size() - 1).has_value());
+}
+
+TEST(Lab, MohrCoulombFitRecoversCohesionAndFriction)
+{
+  const double        c = 30 * MPa, phi = 59 * M_PI / 180;
+  const double        q   = (1 + std::sin(phi)) / (1 - std::sin(phi));
+  const double        ucs = 2 * c * std::cos(phi) / (1 - std::sin(phi));
+  std::vector<double> s3  = {0, 5 * MPa, 10 * MPa, 15 * MPa}, s1;
+  for (const double s : s3)
+    s1.push_back(ucs + q * s);
+  const auto fit = fit_mohr_coulomb(s3, s1);
+  EXPECT_NEAR(fit.cohesion, c, 1e-6 * c);
+  EXPECT_NEAR(fit.friction_angle, phi, 1e-9);
+  EXPECT_LT(fit.rms_residual, 1e-3);
+  // Fewer than two confining stresses: a named error.
+  try
+    {
+      fit_mohr_coulomb({5 * MPa, 5 * MPa}, {300 * MPa, 310 * MPa});
+      ADD_FAILURE() << "no error";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("Confining stresses"),
+                std::string::npos);
+    }
+  EXPECT_THROW(fit_mohr_coulomb({0, 10 * MPa}, {200 * MPa, 195 * MPa}),
+               InputError);
+}
+
+TEST(Lab, BrazilianStrength)
+{
+  // P/t = 3.6e5 N/m on a 50 mm disc: 2 P / (pi D t) = 4.584 MPa.
+  EXPECT_NEAR(brazilian_strength(3.6e5, 0.05), 2 * 3.6e5 / (M_PI * 0.05), 1e-6);
+}
