@@ -186,3 +186,19 @@ add_test(NAME cli.brazilian_same_peak
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.brazilian_same_peak PROPERTIES
   FIXTURES_REQUIRED "brazilian_implicit;brazilian_explicit")
+
+# Issue 7: the virtual laboratory. A miniature suite end to end, its report
+# checked against physical bounds; bad suite input with named messages.
+add_test(NAME cli.suite_tiny
+  COMMAND grainczm suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_tiny.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.suite_tiny PROPERTIES FIXTURES_SETUP suite_tiny
+  PASS_REGULAR_EXPRESSION "Report: output/test_suite_tiny/report.md")
+add_test(NAME cli.suite_tiny_report
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_suite.sh output/test_suite_tiny
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.suite_tiny_report PROPERTIES FIXTURES_REQUIRED suite_tiny)
+grainczm_expect_error(suite_one_confinement "two or more confining stresses"
+  suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_one_confinement.prm)
+grainczm_expect_error(suite_no_realization "Number of realizations = 0"
+  suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_no_realization.prm)

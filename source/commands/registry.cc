@@ -29,7 +29,12 @@ namespace grainczm
          "load a grain specimen between the platens and solve it step by "
          "step (Newton, displacement control); statistics.csv, log.txt, VTU",
          &declare_run_defaults,
-         &run_run}};
+         &run_run},
+        {"suite",
+         "run the seed's test programme (UCS, biaxial, Brazilian) and write "
+         "a report against Table 4 (report.md, CSV, JSON, plots)",
+         &declare_suite_defaults,
+         &run_suite}};
       return commands;
     }
 

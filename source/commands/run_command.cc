@@ -7,6 +7,7 @@
 #include <grainczm/base/parameter_file.h>
 #include <grainczm/commands/commands.h>
 #include <grainczm/geometry/grain_structure.h>
+#include <grainczm/lab/suite.h>
 #include <grainczm/materials/material_library.h>
 #include <grainczm/mesh/grain_mesh.h>
 #include <grainczm/mesh/grain_mesh_reader.h>
@@ -89,9 +90,10 @@ namespace grainczm
           prm.declare_entry("Stop at fraction of peak stress",
                             "0",
                             Patterns::Double(0, 1),
-                            "Implicit: stop once the axial stress has fallen "
-                            "below this fraction of its peak (0.5: at 50 % "
-                            "post-peak); 0: never [-].");
+                            "Stop once the axial stress has fallen below this "
+                            "fraction of its peak (0.5: at 50 % post-peak; "
+                            "explicit: checked after each stage); 0: never "
+                            "[-].");
           prm.declare_entry(
             "Snapshot every (steps)",
             "5",
@@ -141,6 +143,8 @@ namespace grainczm
         Solvers::ExplicitParameters::declare_parameters(prm);
         Solvers::PathFollowingParameters::declare_parameters(prm);
         RunParameters::declare_parameters(prm);
+        // A suite file is a valid run file: each test's run.prm includes it.
+        Lab::SuiteParameters::declare_parameters(prm);
       }
 
       /// Writes to the console and to log.txt, on process 0 only.
@@ -326,7 +330,9 @@ namespace grainczm
           dealii::Timer                timer;
           Solvers::ExplicitDynamics<2> solver(model, explicit_parameters);
           log << "Explicit: " << solver.time_step_report() << "\n";
-          const double increment = run.final_shortening / run.n_steps;
+          const double increment   = run.final_shortening / run.n_steps;
+          double       peak_stress = 0.;
+          unsigned int last_stage  = run.n_steps;
           for (unsigned int stage = 1; stage <= run.n_steps; ++stage)
             {
               const auto  result = solver.run_stage(increment);
@@ -363,13 +369,25 @@ namespace grainczm
               if (run.output_every > 0 && stage % run.output_every == 0)
                 snapshots.write(
                   stage, solver.time(), model, data, u, *triangulation);
+              const double stress = top / model.width();
+              if (std::abs(stress) > std::abs(peak_stress))
+                peak_stress = stress;
+              if (run.stop_fraction > 0 &&
+                  std::abs(stress) < run.stop_fraction * std::abs(peak_stress))
+                {
+                  log << "Stopped post-peak: the axial stress " << stress * 1e-6
+                      << " MPa is below " << run.stop_fraction
+                      << " of the peak " << peak_stress * 1e-6 << " MPa.\n";
+                  last_stage = stage;
+                  break;
+                }
             }
-          log << "Done: " << run.n_steps << " stages, " << solver.n_steps()
+          log << "Done: " << last_stage << " stages, " << solver.n_steps()
               << " time steps in " << timer.wall_time() << " s ("
               << solver.n_steps() * model.n_dofs() / timer.wall_time()
               << " DoF steps/s); results in " << out.string() << "\n";
-          if (run.output_every == 0 || run.n_steps % run.output_every != 0)
-            snapshots.write(run.n_steps,
+          if (run.output_every == 0 || last_stage % run.output_every != 0)
+            snapshots.write(last_stage,
                             solver.time(),
                             model,
                             data,

@@ -53,6 +53,12 @@ namespace grainczm
     void
     run_run(const ParameterFile &file);
 
+    /// `suite`: the seed's test programme and the report (doc/lab.md).
+    void
+    declare_suite_defaults(dealii::ParameterHandler &prm);
+    void
+    run_suite(const ParameterFile &file);
+
     void
     declare_law_defaults(dealii::ParameterHandler &prm);
     void

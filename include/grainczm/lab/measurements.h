@@ -26,6 +26,8 @@ namespace grainczm
       /// Cumulative counts of interface points cracked in tension and in
       /// shear (softening or broken; mixed counted in both).
       std::vector<double> tensile_cracks, shear_cracks;
+      /// Interface points of the specimen (for thresholds in % of points).
+      double n_points = 0;
 
       /// Volumetric strain of the plane-strain specimen, compaction
       /// positive: axial - lateral (the out-of-plane strain is zero).

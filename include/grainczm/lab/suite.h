@@ -1,0 +1,120 @@
+#ifndef grainczm_lab_suite_h
+#define grainczm_lab_suite_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <grainczm/lab/measurements.h>
+
+#include <map>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace grainczm
+{
+  namespace Lab
+  {
+    /**
+     * Subsection "Suite": the seed's test programme (UCS, biaxial at the
+     * given confining stresses, Brazilian) on the default specimens, with
+     * either solver, at a quick or the full resolution, over a number of
+     * grain-structure realizations. Declared by `run` too, so that a suite
+     * file is a valid run file (every test's run.prm includes it).
+     */
+    struct SuiteParameters
+    {
+      bool                explicit_solver = true;
+      bool                full_resolution = false;
+      std::vector<double> confining_stresses; ///< [Pa]
+      bool                ucs = true, biaxial = true, brazilian = true;
+      unsigned int        n_realizations = 1;
+      double              size_factor    = 1.;        ///< of the specimens
+      double              final_axial_strain;         ///< compression [-]
+      double              final_brazilian_strain;     ///< disc, P/D [-]
+      unsigned int        n_steps;                    ///< per test
+      double              crack_initiation_threshold; ///< fraction of points
+      std::string         report_directory;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /// One test of the programme.
+    struct TestSpecification
+    {
+      enum class Kind
+      {
+        ucs,
+        biaxial,
+        brazilian
+      } kind;
+      double       confining_stress = 0.; ///< [Pa]
+      unsigned int realization      = 0;
+      unsigned int seed             = 1;
+      /// Folder name in the report: ucs, biaxial_10MPa, brazilian (+ _rN).
+      std::string name;
+    };
+
+    /// The tests in the order they run.
+    std::vector<TestSpecification>
+    test_programme(const SuiteParameters &suite, const unsigned int first_seed);
+
+    /// The run.prm of one test: includes @p suite_file, sets specimen,
+    /// confinement, solver, loading and output (doc/lab.md).
+    std::string
+    test_parameters(const TestSpecification &test,
+                    const SuiteParameters   &suite,
+                    const std::string       &suite_file,
+                    const std::string       &output_directory);
+
+    /// What one test measured (absent: the curve does not show it).
+    struct TestResult
+    {
+      TestSpecification     test;
+      bool                  peak_found = false;
+      double                peak_stress; ///< axial (sigma_1) or 2P/(pi D) [Pa]
+      double                largest_stress;
+      ElasticConstants      apparent{0, 0}, three_d{0, 0};
+      std::optional<double> crack_initiation, crack_initiation_volumetric,
+        crack_damage;
+      double tensile_cracks = 0, shear_cracks = 0; ///< at the end
+    };
+
+    /// Reads a statistics.csv of grainczm run into a curve (Brazilian:
+    /// stress 2P/(pi D)); InputError naming the file if it is missing or
+    /// lacks a column.
+    LoadingCurve
+    read_curve(const std::string &statistics_file, const bool brazilian);
+
+    /// The measurements of one test from its curve.
+    TestResult
+    measure(const TestSpecification &test,
+            const LoadingCurve      &curve,
+            const double             crack_initiation_threshold);
+
+    /// report.md: the Table 4 comparison (lab with scatter, DEM, grainczm,
+    /// differences in % and in lab standard deviations), the per-test
+    /// table, the Mohr-Coulomb fit, the plots (written by
+    /// scripts/plot_report.py beside it).
+    void
+    write_report(std::ostream                  &out,
+                 const SuiteParameters         &suite,
+                 const std::vector<TestResult> &results,
+                 const std::string             &solver_note);
+
+    /// One CSV row (and header) per test.
+    void
+    write_results_csv(std::ostream                  &out,
+                      const std::vector<TestResult> &results);
+
+    /// The same as JSON, with the Table 4 summary.
+    void
+    write_results_json(std::ostream                  &out,
+                       const std::vector<TestResult> &results);
+  } // namespace Lab
+} // namespace grainczm
+
+#endif

@@ -1,0 +1,630 @@
+#include <grainczm/base/exceptions.h>
+#include <grainczm/lab/suite.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace grainczm
+{
+  namespace Lab
+  {
+    namespace
+    {
+      constexpr double MPa = 1e6;
+
+      /// Specimen sizes [mm]: quick (minutes on 2 cores) and the seed's.
+      struct Sizes
+      {
+        double width, height, diameter;
+      };
+      Sizes
+      sizes(const bool full, const double factor)
+      {
+        return full ? Sizes{50 * factor, 100 * factor, 50 * factor} :
+                      Sizes{10 * factor, 20 * factor, 12 * factor};
+      }
+
+      std::string
+      mpa(const double value, const int digits = 4)
+      {
+        std::ostringstream s;
+        s << std::setprecision(digits) << value / MPa;
+        return s.str();
+      }
+    } // namespace
+
+    void
+    SuiteParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      namespace Patterns = dealii::Patterns;
+      prm.enter_subsection("Suite");
+      prm.declare_entry(
+        "Tests",
+        "ucs, biaxial, brazilian",
+        Patterns::List(Patterns::Selection("ucs|biaxial|brazilian"), 1),
+        "Which tests of the seed's programme `grainczm suite` "
+        "runs (doc/lab.md).");
+      prm.declare_entry("Confining stresses (MPa)",
+                        "5, 10, 15",
+                        Patterns::List(Patterns::Double(0)),
+                        "sigma_3 of the biaxial tests.");
+      prm.declare_entry("Solver",
+                        "explicit",
+                        Patterns::Selection("explicit|implicit"),
+                        "explicit (the seed's staged loading) or implicit "
+                        "(automatic path following).");
+      prm.declare_entry("Resolution",
+                        "quick",
+                        Patterns::Selection("quick|full"),
+                        "quick: 10 x 20 mm specimens and a 12 mm disc, "
+                        "minutes on 2 cores; full: the seed's 50 x 100 mm and "
+                        "50 mm disc (hours).");
+      prm.declare_entry(
+        "Size factor",
+        "1",
+        Patterns::Double(0),
+        "Scales the specimens of the resolution (the grains "
+        "keep Table 1's sizes): below 1 for miniature suites "
+        "(the regression test uses 0.8; a specimen must hold two of the largest grains).");
+      prm.declare_entry("Number of realizations",
+                        "1",
+                        Patterns::Integer(0),
+                        "Grain structures per test (seeds Grain structure/"
+                        "Random seed + 0, 1, ...); the report gives mean and "
+                        "standard deviation, as the lab reports n tests.");
+      prm.declare_entry("Final axial strain (%)",
+                        "1",
+                        Patterns::Double(0),
+                        "Compression tests end here unless the stress has "
+                        "fallen to half its peak before.");
+      prm.declare_entry("Final Brazilian displacement (% of diameter)",
+                        "0.5",
+                        Patterns::Double(0),
+                        "The Brazilian test ends here unless its load has "
+                        "fallen to half its peak before.");
+      prm.declare_entry("Number of steps",
+                        "50",
+                        Patterns::Integer(1),
+                        "Steps (implicit) or stages (explicit) of each test "
+                        "to its final displacement.");
+      prm.declare_entry("Crack initiation threshold (% of points)",
+                        "0.1",
+                        Patterns::Double(0, 100),
+                        "Crack initiation (the seed's definition): the axial "
+                        "stress at which this share of the interface points "
+                        "has cracked in tension (at least one point).");
+      prm.declare_entry("Report directory",
+                        "output/suite",
+                        Patterns::DirectoryName(),
+                        "Where report.md, results.csv/json, the plots and "
+                        "one folder per test (its run.prm and results) go.");
+      prm.leave_subsection();
+    }
+
+    void
+    SuiteParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Suite");
+      const auto tests = dealii::Utilities::split_string_list(prm.get("Tests"));
+      ucs              = std::count(tests.begin(), tests.end(), "ucs") > 0;
+      biaxial          = std::count(tests.begin(), tests.end(), "biaxial") > 0;
+      brazilian = std::count(tests.begin(), tests.end(), "brazilian") > 0;
+      confining_stresses.clear();
+      for (const auto &s : dealii::Utilities::split_string_list(
+             prm.get("Confining stresses (MPa)")))
+        confining_stresses.push_back(std::stod(s) * MPa);
+      explicit_solver    = prm.get("Solver") == "explicit";
+      full_resolution    = prm.get("Resolution") == "full";
+      n_realizations     = prm.get_integer("Number of realizations");
+      size_factor        = prm.get_double("Size factor");
+      final_axial_strain = prm.get_double("Final axial strain (%)") / 100;
+      final_brazilian_strain =
+        prm.get_double("Final Brazilian displacement (% of diameter)") / 100;
+      n_steps = prm.get_integer("Number of steps");
+      crack_initiation_threshold =
+        prm.get_double("Crack initiation threshold (% of points)") / 100;
+      report_directory = prm.get("Report directory");
+      prm.leave_subsection();
+      if (n_realizations == 0)
+        throw InputError("Suite/Number of realizations = 0: at least one "
+                         "grain structure is needed per test.");
+      if (biaxial && confining_stresses.empty())
+        throw InputError("Suite/Tests includes biaxial, but Suite/Confining "
+                         "stresses (MPa) is empty.");
+      const unsigned int n_envelope =
+        (ucs ? 1 : 0) + (biaxial ? confining_stresses.size() : 0);
+      if ((ucs || biaxial) && n_envelope < 2)
+        throw InputError(
+          "Suite: the strength envelope (Mohr-Coulomb fit) needs peaks at two "
+          "or more confining stresses; Suite/Tests and Suite/Confining "
+          "stresses (MPa) give " +
+          std::to_string(n_envelope) + ".");
+      if (!(size_factor > 0))
+        throw InputError("Suite/Size factor must be > 0.");
+      if (final_axial_strain <= 0 || final_brazilian_strain <= 0)
+        throw InputError("Suite/Final axial strain (%) and Final Brazilian "
+                         "displacement (% of diameter) must be > 0.");
+    }
+
+    std::vector<TestSpecification>
+    test_programme(const SuiteParameters &suite, const unsigned int first_seed)
+    {
+      std::vector<TestSpecification> tests;
+      for (unsigned int r = 0; r < suite.n_realizations; ++r)
+        {
+          const std::string suffix =
+            suite.n_realizations > 1 ? "_r" + std::to_string(r + 1) : "";
+          const auto add = [&](const TestSpecification::Kind kind,
+                               const double                  sigma_3,
+                               const std::string            &name) {
+            tests.push_back({kind, sigma_3, r, first_seed + r, name + suffix});
+          };
+          if (suite.ucs)
+            add(TestSpecification::Kind::ucs, 0., "ucs");
+          if (suite.biaxial)
+            for (const double s : suite.confining_stresses)
+              add(TestSpecification::Kind::biaxial,
+                  s,
+                  "biaxial_" + mpa(s) + "MPa");
+          if (suite.brazilian)
+            add(TestSpecification::Kind::brazilian, 0., "brazilian");
+        }
+      return tests;
+    }
+
+    std::string
+    test_parameters(const TestSpecification &test,
+                    const SuiteParameters   &suite,
+                    const std::string       &suite_file,
+                    const std::string       &output_directory)
+    {
+      const Sizes        size = sizes(suite.full_resolution, suite.size_factor);
+      const bool         disc = test.kind == TestSpecification::Kind::brazilian;
+      const double       final_mm = disc ?
+                                      suite.final_brazilian_strain * size.diameter :
+                                      suite.final_axial_strain * size.height;
+      std::ostringstream p;
+      p << "# Written by grainczm suite: test " << test.name
+        << ". Rerun it alone with\n#   grainczm run <this file>\n"
+        << "include " << suite_file << "\n\n"
+        << "subsection Specimen\n";
+      if (disc)
+        p << "  set Shape         = disc\n  set Diameter (mm) = "
+          << size.diameter << "\n";
+      else
+        p << "  set Shape       = rectangle\n  set Width (mm)  = " << size.width
+          << "\n  set Height (mm) = " << size.height << "\n";
+      p << "end\n\nsubsection Grain structure\n  set Random seed = "
+        << test.seed
+        << "\nend\n\nsubsection Model\n  set Platen condition       = contact\n"
+        << "  set Confining stress (MPa) = " << test.confining_stress / MPa
+        << "\nend\n\nsubsection Explicit\n  set Platen velocity (m/s) = "
+        << (disc ? 0.01 : 0.02) << "\nend\n\n"
+        << "subsection Path following\n  set Constraint = automatic\nend\n\n"
+        << "subsection Run\n"
+        << "  set Mesh file                       =\n"
+        << "  set Solver                          = "
+        << (suite.explicit_solver ? "explicit" : "implicit") << "\n"
+        << "  set Final platen displacement (mm)  = " << final_mm << "\n"
+        << "  set Number of steps                 = " << suite.n_steps << "\n"
+        << "  set Maximum steps                   = " << 10 * suite.n_steps
+        << "\n"
+        << "  set Stop at fraction of peak stress = 0.5\n"
+        << "  set Snapshot every (steps)          = "
+        << std::max(1u, suite.n_steps / 5) << "\n"
+        << "  set Output directory                = " << output_directory
+        << "\nend\n";
+      return p.str();
+    }
+
+    LoadingCurve
+    read_curve(const std::string &statistics_file, const bool brazilian)
+    {
+      std::ifstream in(statistics_file);
+      if (!in)
+        throw InputError("Cannot read the test results " + statistics_file +
+                         ".");
+      std::string header;
+      std::getline(in, header);
+      std::vector<std::string> names;
+      {
+        std::stringstream s(header);
+        std::string       name;
+        while (std::getline(s, name, ','))
+          names.push_back(name);
+      }
+      const auto column = [&](const std::string &name) {
+        const auto it = std::find(names.begin(), names.end(), name);
+        if (it == names.end())
+          throw InputError(statistics_file + " has no column " + name + ".");
+        return static_cast<unsigned int>(it - names.begin());
+      };
+      const unsigned int axial   = column("axial_strain"),
+                         lateral = column("lateral_strain"),
+                         stress  = column("axial_stress_Pa");
+      const std::vector<unsigned int> tensile =
+                                        {column("points_softening_tensile"),
+                                         column("points_softening_mixed"),
+                                         column("points_broken_tensile"),
+                                         column("points_broken_mixed")},
+                                      shear = {column("points_softening_shear"),
+                                               column("points_softening_mixed"),
+                                               column("points_broken_shear"),
+                                               column("points_broken_mixed")};
+      LoadingCurve curve;
+      std::string  line;
+      // The disc's "axial stress" is P/D; its tensile stress 2P/(pi D).
+      const double factor = brazilian ? 2 / M_PI : 1.;
+      while (std::getline(in, line))
+        {
+          std::vector<double> row;
+          std::stringstream   s(line);
+          std::string         value;
+          while (std::getline(s, value, ','))
+            row.push_back(std::stod(value));
+          if (row.size() < names.size())
+            continue;
+          curve.axial_strain.push_back(row[axial]);
+          curve.lateral_strain.push_back(row[lateral]);
+          curve.axial_stress.push_back(factor * row[stress]);
+          double t = 0, sh = 0;
+          for (const auto c : tensile)
+            t += row[c];
+          for (const auto c : shear)
+            sh += row[c];
+          curve.tensile_cracks.push_back(t);
+          curve.shear_cracks.push_back(sh);
+          double all = 0;
+          for (const char *state : {"points_intact",
+                                    "points_softening_tensile",
+                                    "points_softening_shear",
+                                    "points_softening_mixed",
+                                    "points_broken_tensile",
+                                    "points_broken_shear",
+                                    "points_broken_mixed"})
+            all += row[column(state)];
+          curve.n_points = all;
+        }
+      return curve;
+    }
+
+    TestResult
+    measure(const TestSpecification &test,
+            const LoadingCurve      &curve,
+            const double             crack_initiation_threshold)
+    {
+      const double n_interface_points = curve.n_points;
+      curve.check(("Test " + test.name).c_str());
+      TestResult result;
+      result.test           = test;
+      const Peak peak       = find_peak(curve.axial_stress);
+      result.peak_found     = peak.found;
+      result.largest_stress = peak.stress;
+      result.peak_stress    = peak.stress;
+      result.tensile_cracks = curve.tensile_cracks.back();
+      result.shear_cracks   = curve.shear_cracks.back();
+      if (test.kind == TestSpecification::Kind::brazilian)
+        return result;
+      result.apparent         = tangent_constants(curve, peak.stress);
+      result.three_d          = three_dimensional(result.apparent);
+      const unsigned int end  = peak.found ? peak.index : curve.size() - 1;
+      result.crack_damage     = crack_damage_stress(curve, end);
+      result.crack_initiation = crack_initiation_from_cracks(
+        curve, std::max(1., crack_initiation_threshold * n_interface_points));
+      result.crack_initiation_volumetric =
+        crack_initiation_from_volumetric_strain(curve, result.apparent, end);
+      return result;
+    }
+
+    namespace
+    {
+      struct Statistic
+      {
+        double       mean = 0, deviation = 0;
+        unsigned int n = 0;
+      };
+      Statistic
+      statistic(const std::vector<double> &values)
+      {
+        Statistic s;
+        s.n = values.size();
+        if (s.n == 0)
+          return s;
+        for (const double v : values)
+          s.mean += v / s.n;
+        for (const double v : values)
+          s.deviation += (v - s.mean) * (v - s.mean);
+        s.deviation = s.n > 1 ? std::sqrt(s.deviation / (s.n - 1)) : 0.;
+        return s;
+      }
+
+      /// Table 4 of the seed: laboratory (Martin 1993) and DEM values.
+      struct Reference
+      {
+        const char *property;
+        const char *unit;
+        double      lab, lab_deviation, dem; ///< deviation 0: none given
+      };
+      const std::vector<Reference> table_4 = {
+        {"Young's modulus", "GPa", 69, 5.8, 67.9},
+        {"Poisson's ratio", "-", 0.26, 0.04, 0.26},
+        {"Tensile strength", "MPa", 9.3, 1.3, 10.8},
+        {"UCS", "MPa", 200, 22, 207},
+        {"Crack initiation stress", "MPa", 90, 0, 86},
+        {"Crack damage stress", "MPa", 172, 0, 181},
+        {"Friction angle", "degree", 59, 0, 58.2},
+        {"Cohesion", "MPa", 30, 0, 29.3}};
+
+      /// grainczm's value of each Table 4 row over the realizations, or a
+      /// note why there is none.
+      struct Value
+      {
+        std::optional<Statistic> value;
+        std::string              note;
+      };
+
+      std::vector<Value>
+      summarize(const std::vector<TestResult> &results,
+                std::optional<MohrCoulomb>    &envelope,
+                std::string                   &envelope_note)
+      {
+        std::vector<double> E, nu, bts, ucs, ci, cd;
+        double              ucs_largest = 0, bts_largest = 0;
+        bool                ucs_run = false, bts_run = false;
+        std::vector<double> s3, s1;
+        double              envelope_largest  = 0;
+        bool                envelope_complete = true;
+        for (const auto &r : results)
+          {
+            using K = TestSpecification::Kind;
+            if (r.test.kind == K::brazilian)
+              {
+                bts_run     = true;
+                bts_largest = std::max(bts_largest, r.largest_stress);
+                if (r.peak_found)
+                  bts.push_back(r.peak_stress / MPa);
+                continue;
+              }
+            // The platen force per width is sigma_1 itself (the
+            // confinement acts on the sides).
+            if (r.peak_found)
+              {
+                s3.push_back(r.test.confining_stress);
+                s1.push_back(r.peak_stress);
+              }
+            else
+              {
+                envelope_complete = false;
+                envelope_largest = std::max(envelope_largest, r.largest_stress);
+              }
+            if (r.test.kind == K::ucs)
+              {
+                ucs_run     = true;
+                ucs_largest = std::max(ucs_largest, r.largest_stress);
+                E.push_back(r.three_d.modulus / 1e9);
+                nu.push_back(r.three_d.poisson);
+                if (r.peak_found)
+                  ucs.push_back(r.peak_stress / MPa);
+                if (r.crack_initiation)
+                  ci.push_back(*r.crack_initiation / MPa);
+                if (r.crack_damage)
+                  cd.push_back(*r.crack_damage / MPa);
+              }
+          }
+        const auto value = [](const std::vector<double> &v,
+                              const std::string         &missing) -> Value {
+          if (v.empty())
+            return {std::nullopt, missing};
+          return {statistic(v), ""};
+        };
+        const std::string no_ucs =
+          ucs_run ? "no peak up to " + mpa(ucs_largest) + " MPa" : "not run";
+        std::vector<Value> values = {
+          value(E, ucs_run ? "" : "not run"),
+          value(nu, ucs_run ? "" : "not run"),
+          value(bts,
+                bts_run ? "no peak up to " + mpa(bts_largest) + " MPa" :
+                          "not run"),
+          value(ucs, no_ucs),
+          value(ci, ucs_run ? "no tensile cracks" : "not run"),
+          value(cd, ucs_run ? "no volumetric reversal" : "not run")};
+        if (envelope_complete && s3.size() >= 2)
+          {
+            envelope = fit_mohr_coulomb(s3, s1);
+            values.push_back(
+              {Statistic{envelope->friction_angle * 180 / M_PI, 0, 1}, ""});
+            values.push_back({Statistic{envelope->cohesion / MPa, 0, 1}, ""});
+          }
+        else
+          {
+            envelope_note = envelope_complete ?
+                              "fewer than two peaks" :
+                              "a compression test has no peak (up to " +
+                                mpa(envelope_largest) + " MPa)";
+            values.push_back({std::nullopt, envelope_note});
+            values.push_back({std::nullopt, envelope_note});
+          }
+        return values;
+      }
+
+      std::string
+      number(const double v, const int digits = 4)
+      {
+        std::ostringstream s;
+        s << std::setprecision(digits) << v;
+        return s.str();
+      }
+    } // namespace
+
+    void
+    write_report(std::ostream                  &out,
+                 const SuiteParameters         &suite,
+                 const std::vector<TestResult> &results,
+                 const std::string             &solver_note)
+    {
+      std::optional<MohrCoulomb> envelope;
+      std::string                envelope_note;
+      const auto values = summarize(results, envelope, envelope_note);
+      out << "# grainczm virtual laboratory: Lac du Bonnet granite\n\n"
+          << "Solver: " << (suite.explicit_solver ? "explicit" : "implicit")
+          << " (" << solver_note << "); resolution: "
+          << (suite.full_resolution ? "full (the seed's specimens)" :
+                                      "quick (10 x 20 mm, 12 mm disc)")
+          << "; " << suite.n_realizations
+          << " realization(s). Definitions of every measurement: "
+             "doc/lab.md. Values are 3D-equivalent (plane-strain apparent "
+             "values in the test table below).\n\n"
+          << "## Table 4 of the seed against grainczm\n\n"
+          << "| property | laboratory | DEM (seed) | grainczm | grainczm vs "
+             "lab | in lab std. dev. |\n|---|---|---|---|---|---|\n";
+      for (unsigned int i = 0; i < table_4.size(); ++i)
+        {
+          const auto &ref = table_4[i];
+          out << "| " << ref.property << " (" << ref.unit << ") | "
+              << number(ref.lab)
+              << (ref.lab_deviation > 0 ? " ± " + number(ref.lab_deviation) :
+                                          std::string())
+              << " | " << number(ref.dem) << " | ";
+          if (!values[i].value)
+            {
+              out << values[i].note << " | — | — |\n";
+              continue;
+            }
+          const auto &v = *values[i].value;
+          out << number(v.mean)
+              << (v.n > 1 ? " ± " + number(v.deviation, 2) : std::string())
+              << " | " << number(100 * (v.mean - ref.lab) / ref.lab, 3)
+              << " % | "
+              << (ref.lab_deviation > 0 ?
+                    number((v.mean - ref.lab) / ref.lab_deviation, 3) :
+                    std::string("—"))
+              << " |\n";
+        }
+      out << "\n## Tests\n\n| test | σ₃ (MPa) | peak (MPa) | E' (GPa) | ν' | "
+             "E (GPa) | ν | CI, cracks (MPa) | CI, volumetric (MPa) | CD "
+             "(MPa) | tensile / shear cracked points |\n"
+             "|---|---|---|---|---|---|---|---|---|---|---|\n";
+      const auto optional = [](const std::optional<double> &v) {
+        return v ? mpa(*v) : std::string("—");
+      };
+      for (const auto &r : results)
+        {
+          const bool disc = r.test.kind == TestSpecification::Kind::brazilian;
+          out << "| " << r.test.name << " | " << mpa(r.test.confining_stress)
+              << " | "
+              << (r.peak_found ? mpa(r.peak_stress) :
+                                 "none (largest " + mpa(r.largest_stress) + ")")
+              << " | ";
+          if (disc)
+            out << "— | — | — | — | — | — | — | ";
+          else
+            out << number(r.apparent.modulus / 1e9) << " | "
+                << number(r.apparent.poisson, 3) << " | "
+                << number(r.three_d.modulus / 1e9) << " | "
+                << number(r.three_d.poisson, 3) << " | "
+                << optional(r.crack_initiation) << " | "
+                << optional(r.crack_initiation_volumetric) << " | "
+                << optional(r.crack_damage) << " | ";
+          out << r.tensile_cracks << " / " << r.shear_cracks << " |\n";
+        }
+      out << "\nThe Brazilian peak is the tensile strength 2P/(πDt). ";
+      if (envelope)
+        out << "Mohr–Coulomb fit of peak σ₁ against σ₃: c = "
+            << mpa(envelope->cohesion)
+            << " MPa, φ = " << number(envelope->friction_angle * 180 / M_PI)
+            << "°, rms "
+            << "residual " << mpa(envelope->rms_residual) << " MPa.\n";
+      else
+        out << "No Mohr–Coulomb fit: " << envelope_note << ".\n";
+      out << "\n## Plots\n\n"
+          << "![UCS: axial stress against axial and lateral strain, "
+             "incremental crack counts](ucs_stress_strain.png)\n\n"
+          << "![UCS: volumetric strain](ucs_volumetric.png)\n\n"
+          << "![Brazilian: tensile stress against axial "
+             "strain](brazilian.png)\n\n"
+          << "![Strength envelope](envelope.png)\n\n"
+          << "Fracture patterns: each test's `interfaces.pvd` (ParaView; "
+             "colour by crack_state).\n";
+    }
+
+    void
+    write_results_csv(std::ostream &out, const std::vector<TestResult> &results)
+    {
+      out << "test,kind,realization,seed,confining_stress_Pa,peak_found,"
+             "peak_stress_Pa,largest_stress_Pa,apparent_modulus_Pa,"
+             "apparent_poisson,modulus_3d_Pa,poisson_3d,"
+             "crack_initiation_Pa,crack_initiation_volumetric_Pa,"
+             "crack_damage_Pa,tensile_cracks,shear_cracks\n";
+      const auto optional = [](const std::optional<double> &v) {
+        return v ? number(*v, 9) : std::string("");
+      };
+      for (const auto &r : results)
+        out << r.test.name << ","
+            << (r.test.kind == TestSpecification::Kind::ucs     ? "ucs" :
+                r.test.kind == TestSpecification::Kind::biaxial ? "biaxial" :
+                                                                  "brazilian")
+            << "," << r.test.realization << "," << r.test.seed << ","
+            << r.test.confining_stress << "," << r.peak_found << ","
+            << number(r.peak_stress, 9) << "," << number(r.largest_stress, 9)
+            << "," << number(r.apparent.modulus, 9) << ","
+            << number(r.apparent.poisson, 9) << ","
+            << number(r.three_d.modulus, 9) << ","
+            << number(r.three_d.poisson, 9) << ","
+            << optional(r.crack_initiation) << ","
+            << optional(r.crack_initiation_volumetric) << ","
+            << optional(r.crack_damage) << "," << r.tensile_cracks << ","
+            << r.shear_cracks << "\n";
+    }
+
+    void
+    write_results_json(std::ostream                  &out,
+                       const std::vector<TestResult> &results)
+    {
+      std::optional<MohrCoulomb> envelope;
+      std::string                envelope_note;
+      const auto values = summarize(results, envelope, envelope_note);
+      out << "{\n  \"table_4\": [\n";
+      for (unsigned int i = 0; i < table_4.size(); ++i)
+        {
+          const auto &ref = table_4[i];
+          out << "    {\"property\": \"" << ref.property << "\", \"unit\": \""
+              << ref.unit << "\", \"laboratory\": " << ref.lab
+              << ", \"laboratory_deviation\": " << ref.lab_deviation
+              << ", \"dem\": " << ref.dem << ", \"grainczm\": ";
+          if (values[i].value)
+            out << number(values[i].value->mean, 9)
+                << ", \"grainczm_deviation\": "
+                << number(values[i].value->deviation, 9) << ", \"note\": \"\"";
+          else
+            out << "null, \"grainczm_deviation\": null, \"note\": \""
+                << values[i].note << "\"";
+          out << "}" << (i + 1 < table_4.size() ? "," : "") << "\n";
+        }
+      out << "  ],\n  \"mohr_coulomb\": ";
+      if (envelope)
+        out << "{\"cohesion_Pa\": " << number(envelope->cohesion, 9)
+            << ", \"friction_angle_deg\": "
+            << number(envelope->friction_angle * 180 / M_PI, 9)
+            << ", \"rms_residual_Pa\": " << number(envelope->rms_residual, 9)
+            << "}";
+      else
+        out << "null";
+      out << ",\n  \"tests\": [\n";
+      for (unsigned int i = 0; i < results.size(); ++i)
+        {
+          const auto &r = results[i];
+          out << "    {\"test\": \"" << r.test.name
+              << "\", \"confining_stress_Pa\": " << r.test.confining_stress
+              << ", \"peak_found\": " << (r.peak_found ? "true" : "false")
+              << ", \"peak_stress_Pa\": " << number(r.peak_stress, 9)
+              << ", \"modulus_3d_Pa\": " << number(r.three_d.modulus, 9)
+              << ", \"poisson_3d\": " << number(r.three_d.poisson, 9) << "}"
+              << (i + 1 < results.size() ? "," : "") << "\n";
+        }
+      out << "  ]\n}\n";
+    }
+  } // namespace Lab
+} // namespace grainczm
