@@ -1,9 +1,15 @@
 #!/usr/bin/env python3
 """Plots of a grainczm suite report folder (called by `grainczm suite`):
 ucs_stress_strain.png (Fig. 11a analogue), ucs_volumetric.png (Fig. 11b),
-brazilian.png (Fig. 10), envelope.png (peaks and the Mohr-Coulomb fit)."""
+brazilian.png (Fig. 10), envelope.png (peaks and the Mohr-Coulomb fit),
+fracture_<test>.png (cracked interfaces on the grain structure, coloured by
+mode, at the snapshot nearest the peak and at the end), and report.html (a
+rendering of report.md)."""
 import csv
+import glob
+import html
 import json
+import re
 import math
 import os
 import sys
@@ -95,6 +101,93 @@ def main(report):
         ax.set_title("Strength envelope")
         fig.tight_layout()
         fig.savefig(os.path.join(report, "envelope.png"), dpi=120)
+    for test in ucs[:1] + discs[:1]:
+        fracture_plot(report, test)
+    markdown_to_html(report)
+
+
+def read_interfaces(path):
+    """Segments and crack states of an interfaces-NNNN.vtu (ASCII, two points
+    per line cell, as grainczm writes it)."""
+    text = open(path).read()
+
+    def array(name):
+        m = re.search(r'<DataArray[^>]*Name="%s"[^>]*>(.*?)</DataArray>' % name, text, re.S)
+        return [float(v) for v in m.group(1).split()] if m else None
+
+    m = re.search(r"<Points>\s*<DataArray[^>]*>(.*?)</DataArray>", text, re.S)
+    xyz = [float(v) for v in m.group(1).split()]
+    points = [(xyz[3 * i], xyz[3 * i + 1]) for i in range(len(xyz) // 3)]
+    return points, array("crack_state")
+
+
+def fracture_plot(report, test):
+    folder = os.path.join(report, test)
+    files = sorted(glob.glob(os.path.join(folder, "interfaces-*.vtu")))
+    if not files:
+        return
+    s = read(os.path.join(folder, "statistics.csv"))
+    stress = s["axial_stress_Pa"]
+    peak_step = int(s["step"][max(range(len(stress)), key=lambda i: stress[i])])
+    steps = [int(re.search(r"(\d+)\.vtu$", f).group(1)) for f in files]
+    at_peak = files[min(range(len(steps)), key=lambda i: abs(steps[i] - peak_step))]
+    colours = {1: "r", 2: "g", 3: "b", 4: "r", 5: "g", 6: "b"}
+    fig, axes = plt.subplots(1, 2, figsize=(9, 5))
+    for ax, f, title in zip(axes, [at_peak, files[-1]], ["near the peak", "at the end"]):
+        points, states = read_interfaces(f)
+        for c in range(len(points) // 2):
+            a, b = points[2 * c], points[2 * c + 1]
+            state = int(max(states[2 * c], states[2 * c + 1]))
+            ax.plot([a[0] * 1e3, b[0] * 1e3], [a[1] * 1e3, b[1] * 1e3],
+                    colours.get(state, "0.8"), lw=1.6 if state >= 4 else (1.0 if state else 0.4))
+        ax.set_aspect("equal")
+        ax.set_title("%s, %s (%s)" % (test, title, os.path.basename(f)), fontsize=9)
+        ax.set_xlabel("x (mm)")
+    axes[0].set_ylabel("y (mm)")
+    fig.text(0.5, 0.01, "red: tensile, green: shear, blue: mixed; thick: broken, thin: softening",
+             ha="center", fontsize=8)
+    fig.tight_layout(rect=(0, 0.03, 1, 1))
+    fig.savefig(os.path.join(report, "fracture_%s.png" % test), dpi=120)
+
+
+def markdown_to_html(report):
+    """A small renderer for report.md: headings, paragraphs, tables, images."""
+    lines = open(os.path.join(report, "report.md")).read().splitlines()
+    out = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>grainczm report</title>",
+           "<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}"
+           "table{border-collapse:collapse}td,th{border:1px solid #999;padding:2px 6px}"
+           "img{max-width:100%}</style></head><body>"]
+    table = []
+
+    def inline(text):
+        text = html.escape(text)
+        text = re.sub(r"!\[(.*?)\]\((.*?)\)", r"<img alt='\1' src='\2'>", text)
+        return re.sub(r"`(.*?)`", r"<code>\1</code>", text)
+
+    def flush():
+        if table:
+            rows = [r for r in table if not re.match(r"^\|[-|]+\|$", r)]
+            out.append("<table>")
+            for i, r in enumerate(rows):
+                cells = [c.strip() for c in r.strip("|").split("|")]
+                tag = "th" if i == 0 else "td"
+                out.append("<tr>" + "".join("<%s>%s</%s>" % (tag, inline(c), tag) for c in cells) + "</tr>")
+            out.append("</table>")
+            table.clear()
+
+    for line in lines:
+        if line.startswith("|"):
+            table.append(line)
+            continue
+        flush()
+        if line.startswith("#"):
+            level = len(line) - len(line.lstrip("#"))
+            out.append("<h%d>%s</h%d>" % (level, inline(line.lstrip("# ")), level))
+        elif line.strip():
+            out.append("<p>%s</p>" % inline(line))
+    flush()
+    out.append("</body></html>")
+    open(os.path.join(report, "report.html"), "w").write("\n".join(out))
 
 
 if __name__ == "__main__":

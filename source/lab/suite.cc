@@ -546,8 +546,12 @@ namespace grainczm
           << "![Brazilian: tensile stress against axial "
              "strain](brazilian.png)\n\n"
           << "![Strength envelope](envelope.png)\n\n"
-          << "Fracture patterns: each test's `interfaces.pvd` (ParaView; "
-             "colour by crack_state).\n";
+          << "![Fracture pattern of the UCS test near the peak and at the "
+             "end](fracture_ucs.png)\n\n"
+          << "![Fracture pattern of the Brazilian test near the peak and at "
+             "the end](fracture_brazilian.png)\n\n"
+          << "Every snapshot: each test's `interfaces.pvd` and "
+             "`solution.pvd` (ParaView; colour by crack_state).\n";
     }
 
     void
