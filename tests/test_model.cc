@@ -45,6 +45,13 @@ TEST(Model, OneMineralWithStiffInterfacesGivesPlaneStrainModulus)
   EXPECT_NEAR(specimen.model->lateral_strain(specimen.u) / strain,
               nu / (1 - nu),
               0.005 * nu / (1 - nu));
+  // Gauges inside the specimen see the same homogeneous strains.
+  const auto [gauge_axial, gauge_lateral] =
+    specimen.model->gauge_strains(specimen.u);
+  EXPECT_NEAR(gauge_axial, strain, 0.005 * strain);
+  EXPECT_NEAR(gauge_lateral,
+              nu / (1 - nu) * strain,
+              0.005 * nu / (1 - nu) * strain);
 }
 
 TEST(Model, SquareGrainsAddInterfaceComplianceInSeries)

@@ -289,6 +289,8 @@ namespace grainczm
           std::replace(name.begin(), name.end(), ' ', '_');
           columns.push_back("points_" + name);
         }
+      columns.push_back("gauge_axial_strain");
+      columns.push_back("gauge_lateral_strain");
       const auto common_row = [&](const unsigned int       step,
                                   const double             displacement,
                                   const Model::VectorType &u) {
@@ -311,6 +313,9 @@ namespace grainczm
                                        model.dissipated_energy()};
         for (const unsigned int count : model.crack_state_counts())
           row.push_back(count);
+        const auto [gauge_axial, gauge_lateral] = model.gauge_strains(u);
+        row.push_back(gauge_axial);
+        row.push_back(gauge_lateral);
         return row;
       };
       Output::Snapshots snapshots(out);

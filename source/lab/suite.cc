@@ -254,6 +254,12 @@ namespace grainczm
                                                column("points_softening_mixed"),
                                                column("points_broken_shear"),
                                                column("points_broken_mixed")};
+      const auto optional_column            = [&](const std::string &name) {
+        const auto it = std::find(names.begin(), names.end(), name);
+        return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+      };
+      const int gauge_axial   = optional_column("gauge_axial_strain"),
+                gauge_lateral = optional_column("gauge_lateral_strain");
       LoadingCurve curve;
       std::string  line;
       // The disc's "axial stress" is P/D; its tensile stress 2P/(pi D).
@@ -267,6 +273,11 @@ namespace grainczm
             row.push_back(std::stod(value));
           if (row.size() < names.size())
             continue;
+          if (gauge_axial >= 0 && gauge_lateral >= 0)
+            {
+              curve.gauge_axial_strain.push_back(row[gauge_axial]);
+              curve.gauge_lateral_strain.push_back(row[gauge_lateral]);
+            }
           curve.axial_strain.push_back(row[axial]);
           curve.lateral_strain.push_back(row[lateral]);
           curve.axial_stress.push_back(factor * row[stress]);
@@ -503,10 +514,15 @@ namespace grainczm
                     std::string("—"))
               << " |\n";
         }
-      out << "\n## Tests\n\n| test | σ₃ (MPa) | peak (MPa) | E' (GPa) | ν' | "
-             "E (GPa) | ν | CI, cracks (MPa) | CI, volumetric (MPa) | CD "
-             "(MPa) | tensile / shear cracked points |\n"
-             "|---|---|---|---|---|---|---|---|---|---|---|\n";
+      out << "\n## Tests\n\nE', ν': apparent plane-strain values from the "
+             "platen displacement and the sides' mean displacement; E, ν: "
+             "3D-equivalent; gauges: the same from gauge points at the "
+             "quarter points of the specimen's axes.\n\n"
+             "| test | σ₃ (MPa) | peak (MPa) | E' (GPa) | ν' | "
+             "E (GPa) | ν | E, gauges (GPa) | ν, gauges | CI, cracks (MPa) | "
+             "CI, volumetric (MPa) | CD (MPa) | tensile / shear cracked "
+             "points |\n"
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
       const auto optional = [](const std::optional<double> &v) {
         return v ? mpa(*v) : std::string("—");
       };
@@ -519,13 +535,18 @@ namespace grainczm
                                  "none (largest " + mpa(r.largest_stress) + ")")
               << " | ";
           if (disc)
-            out << "— | — | — | — | — | — | — | ";
+            out << "— | — | — | — | — | — | — | — | — | ";
           else
             out << number(r.apparent.modulus / 1e9) << " | "
                 << number(r.apparent.poisson, 3) << " | "
                 << number(r.three_d.modulus / 1e9) << " | "
                 << number(r.three_d.poisson, 3) << " | "
-                << optional(r.crack_initiation) << " | "
+                << (r.has_gauges ? number(r.gauge_three_d.modulus / 1e9) :
+                                   std::string("—"))
+                << " | "
+                << (r.has_gauges ? number(r.gauge_three_d.poisson, 3) :
+                                   std::string("—"))
+                << " | " << optional(r.crack_initiation) << " | "
                 << optional(r.crack_initiation_volumetric) << " | "
                 << optional(r.crack_damage) << " | ";
           out << r.tensile_cracks << " / " << r.shear_cracks << " |\n";
@@ -561,7 +582,8 @@ namespace grainczm
              "peak_stress_Pa,largest_stress_Pa,apparent_modulus_Pa,"
              "apparent_poisson,modulus_3d_Pa,poisson_3d,"
              "crack_initiation_Pa,crack_initiation_volumetric_Pa,"
-             "crack_damage_Pa,tensile_cracks,shear_cracks\n";
+             "crack_damage_Pa,tensile_cracks,shear_cracks,"
+             "gauge_modulus_3d_Pa,gauge_poisson_3d\n";
       const auto optional = [](const std::optional<double> &v) {
         return v ? number(*v, 9) : std::string("");
       };
@@ -580,7 +602,9 @@ namespace grainczm
             << optional(r.crack_initiation) << ","
             << optional(r.crack_initiation_volumetric) << ","
             << optional(r.crack_damage) << "," << r.tensile_cracks << ","
-            << r.shear_cracks << "\n";
+            << r.shear_cracks << ","
+            << (r.has_gauges ? number(r.gauge_three_d.modulus, 9) : "") << ","
+            << (r.has_gauges ? number(r.gauge_three_d.poisson, 9) : "") << "\n";
     }
 
     void

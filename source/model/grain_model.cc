@@ -1436,6 +1436,46 @@ namespace grainczm
     }
 
     template <int dim>
+    std::pair<double, double>
+    GrainModel<dim>::gauge_strains(const VectorType &u) const
+    {
+      const double x_c         = 0.5 * (left_x + right_x),
+                   y_c         = 0.5 * (bottom_y + top_y);
+      const double half_width  = 0.25 * specimen_width,
+                   half_height = 0.25 * specimen_height;
+      if (gauges.empty())
+        for (const Point<dim> &p : {Point<dim>(x_c, y_c - half_height),
+                                    Point<dim>(x_c, y_c + half_height),
+                                    Point<dim>(x_c - half_width, y_c),
+                                    Point<dim>(x_c + half_width, y_c)})
+          {
+            const auto found =
+              GridTools::find_active_cell_around_point(*mapping,
+                                                       dof_handler,
+                                                       p);
+            gauges.emplace_back(found.first, found.second);
+          }
+      const VectorType     &v = ghosted(u);
+      std::array<double, 4> value{};
+      for (unsigned int g = 0; g < 4; ++g)
+        if (gauges[g].first->is_locally_owned())
+          {
+            // The owner evaluates, the others add zero.
+            const Quadrature<dim> quadrature(gauges[g].second);
+            FEValues<dim> fe_values(*mapping, *fe, quadrature, update_values);
+            fe_values.reinit(gauges[g].first);
+            std::vector<Tensor<1, dim>> displacement(1);
+            fe_values[FEValuesExtractors::Vector(0)].get_function_values(
+              v, displacement);
+            value[g] = displacement[0][g < 2 ? 1 : 0];
+          }
+      for (auto &x : value)
+        x = sum(x);
+      return {-(value[1] - value[0]) / (2 * half_height),
+              (value[3] - value[2]) / (2 * half_width)};
+    }
+
+    template <int dim>
     const std::vector<InterfacePoint<dim>> &
     GrainModel<dim>::interface_points() const
     {

@@ -26,6 +26,9 @@ namespace grainczm
       /// Cumulative counts of interface points cracked in tension and in
       /// shear (softening or broken; mixed counted in both).
       std::vector<double> tensile_cracks, shear_cracks;
+      /// The same strains from gauge points inside the specimen (free of the
+      /// platen contact); empty if not recorded.
+      std::vector<double> gauge_axial_strain, gauge_lateral_strain;
       /// Interface points of the specimen (for thresholds in % of points).
       double n_points = 0;
 

@@ -73,11 +73,14 @@ namespace grainczm
     /// What one test measured (absent: the curve does not show it).
     struct TestResult
     {
-      TestSpecification     test;
-      bool                  peak_found = false;
-      double                peak_stress; ///< axial (sigma_1) or 2P/(pi D) [Pa]
-      double                largest_stress;
-      ElasticConstants      apparent{0, 0}, three_d{0, 0};
+      TestSpecification test;
+      bool              peak_found = false;
+      double            peak_stress; ///< axial (sigma_1) or 2P/(pi D) [Pa]
+      double            largest_stress;
+      ElasticConstants  apparent{0, 0}, three_d{0, 0};
+      /// The same from the gauge points (has_gauges: recorded).
+      bool                  has_gauges = false;
+      ElasticConstants      gauge_apparent{0, 0}, gauge_three_d{0, 0};
       std::optional<double> crack_initiation, crack_initiation_volumetric,
         crack_damage;
       double tensile_cracks = 0, shear_cracks = 0; ///< at the end

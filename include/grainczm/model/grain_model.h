@@ -320,6 +320,16 @@ namespace grainczm
       const std::vector<std::pair<dealii::types::global_dof_index, double>> &
       prescribed_dofs() const;
 
+      /**
+       * Strains between gauge points inside the specimen, as strain gauges
+       * on a lab specimen measure them, free of the platen contact: axial
+       * (compression positive) between the points a quarter of the height
+       * above and below the centre, lateral (expansion positive) between
+       * the points a quarter of the width left and right of it. Collective.
+       */
+      std::pair<double, double>
+      gauge_strains(const VectorType &u) const;
+
       /// Stress in the grain at point @p p for displacement @p u [Pa].
       dealii::SymmetricTensor<2, dim>
       stress_at(const VectorType &u, const dealii::Point<dim> &p) const;
@@ -424,6 +434,11 @@ namespace grainczm
       double boundary_work; ///< this process's share [J/m]
       double trial_confinement_work, committed_confinement_work;
       double current_shortening;
+      /// The gauge points' cells and reference coordinates, found once.
+      mutable std::vector<
+        std::pair<typename dealii::DoFHandler<dim>::active_cell_iterator,
+                  dealii::Point<dim>>>
+        gauges;
     };
   } // namespace Model
 } // namespace grainczm
