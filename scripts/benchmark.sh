@@ -42,7 +42,8 @@ done
 echo
 echo "small Brazilian disc (44 grains), implicit with automatic path following, to 50 % post-peak"
 ./build/grainczm run tests/cli/run_brazilian_small.prm > /dev/null
-awk -F, 'NR > 1 { n++; it += $23; if ($24 == 1) d++; if ($3 > p) p = $3 }
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  { n++; it += $c["newton_iterations"]; if ($c["constraint"] == 1) d++; if ($3 > p) p = $3 }
   END { printf "  %d steps (%d under dissipation control), %d Newton iterations, peak P/D %.4g MPa\n", n, d, it, p / 1e6 }' \
   output/test_brazilian_implicit/statistics.csv
 grep "^Done" output/test_brazilian_implicit/log.txt

@@ -291,6 +291,10 @@ namespace grainczm
         }
       columns.push_back("gauge_axial_strain");
       columns.push_back("gauge_lateral_strain");
+      for (const char *mode : {"tensile", "shear", "mixed"})
+        columns.push_back(std::string("crack_length_") + mode + "_m");
+      for (unsigned int type = 1; type <= materials.n_interface_types(); ++type)
+        columns.push_back("cracked_points_type_" + std::to_string(type));
       const auto common_row = [&](const unsigned int       step,
                                   const double             displacement,
                                   const Model::VectorType &u) {
@@ -316,6 +320,10 @@ namespace grainczm
         const auto [gauge_axial, gauge_lateral] = model.gauge_strains(u);
         row.push_back(gauge_axial);
         row.push_back(gauge_lateral);
+        for (const double length : model.crack_length_by_mode())
+          row.push_back(length);
+        for (const unsigned int count : model.cracked_points_by_type())
+          row.push_back(count);
         return row;
       };
       Output::Snapshots snapshots(out);

@@ -298,6 +298,23 @@ namespace grainczm
                                     "points_broken_mixed"})
             all += row[column(state)];
           curve.n_points = all;
+          curve.final_crack_length.clear();
+          for (const char *mode : {"tensile", "shear", "mixed"})
+            {
+              const int c =
+                optional_column(std::string("crack_length_") + mode + "_m");
+              if (c >= 0)
+                curve.final_crack_length.push_back(row[c]);
+            }
+          curve.final_cracked_by_type.clear();
+          for (unsigned int type = 1;; ++type)
+            {
+              const int c =
+                optional_column("cracked_points_type_" + std::to_string(type));
+              if (c < 0)
+                break;
+              curve.final_cracked_by_type.push_back(row[c]);
+            }
         }
       return curve;
     }
@@ -560,6 +577,25 @@ namespace grainczm
             << "residual " << mpa(envelope->rms_residual) << " MPa.\n";
       else
         out << "No Mohr–Coulomb fit: " << envelope_note << ".\n";
+      out << "\n## Cracks at the end of each test\n\nCracked (softening or "
+             "broken) interface length by mode, and cracked points by "
+             "interface type (Table 3's ids; mineral pairs in "
+             "prm/materials/lac_du_bonnet.prm).\n\n| test | tensile (mm) | "
+             "shear (mm) | mixed (mm) | by type 1, 2, … |\n|---|---|---|---|"
+             "---|\n";
+      for (const auto &r : results)
+        {
+          out << "| " << r.test.name;
+          for (unsigned int m = 0; m < 3; ++m)
+            out << " | "
+                << (m < r.crack_length.size() ?
+                      number(r.crack_length[m] * 1e3, 3) :
+                      std::string("—"));
+          out << " | ";
+          for (unsigned int t = 0; t < r.cracked_by_type.size(); ++t)
+            out << (t ? ", " : "") << r.cracked_by_type[t];
+          out << " |\n";
+        }
       out << "\n## Plots\n\n"
           << "![UCS: axial stress against axial and lateral strain, "
              "incremental crack counts](ucs_stress_strain.png)\n\n"

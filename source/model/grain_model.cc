@@ -1550,6 +1550,39 @@ namespace grainczm
       return counts;
     }
 
+    template <int dim>
+    std::array<double, 3>
+    GrainModel<dim>::crack_length_by_mode() const
+    {
+      // Crack states come in threes (tensile, shear, mixed), softening
+      // then broken.
+      std::array<double, 3> length{};
+      for (const auto &point : points)
+        if (point.owned)
+          {
+            const auto state =
+              static_cast<unsigned int>(point.committed.crack_state());
+            if (state > 0)
+              length[(state - 1) % 3] += point.weight;
+          }
+      for (auto &l : length)
+        l = sum(l);
+      return length;
+    }
+
+    template <int dim>
+    std::vector<unsigned int>
+    GrainModel<dim>::cracked_points_by_type() const
+    {
+      std::vector<unsigned int> counts(laws.size(), 0);
+      for (const auto &point : points)
+        if (point.owned && point.committed.max_damage > 0)
+          ++counts[point.law];
+      for (auto &count : counts)
+        count = Utilities::MPI::sum(count, communicator);
+      return counts;
+    }
+
     template class GrainModel<2>;
   } // namespace Model
 } // namespace grainczm

@@ -29,6 +29,9 @@ namespace grainczm
       /// The same strains from gauge points inside the specimen (free of the
       /// platen contact); empty if not recorded.
       std::vector<double> gauge_axial_strain, gauge_lateral_strain;
+      /// At the last row: cracked length in tension, shear, mixed mode [m]
+      /// and cracked points per interface type (empty if not recorded).
+      std::vector<double> final_crack_length, final_cracked_by_type;
       /// Interface points of the specimen (for thresholds in % of points).
       double n_points = 0;
 

@@ -84,6 +84,9 @@ namespace grainczm
       std::optional<double> crack_initiation, crack_initiation_volumetric,
         crack_damage;
       double tensile_cracks = 0, shear_cracks = 0; ///< at the end
+      /// At the end: cracked length by mode (tensile, shear, mixed) [m] and
+      /// cracked points by interface type.
+      std::vector<double> crack_length, cracked_by_type;
     };
 
     /// Reads a statistics.csv of grainczm run into a curve (Brazilian:

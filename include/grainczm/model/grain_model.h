@@ -352,6 +352,16 @@ namespace grainczm
                     dealii::Vector<double> &yy,
                     dealii::Vector<double> &xy) const;
 
+      /// Length of interface cracked (softening or broken) in tension, in
+      /// shear and in mixed mode: the tributary lengths of its points [m].
+      std::array<double, 3>
+      crack_length_by_mode() const;
+
+      /// Cracked (damaged) interface points of each interface type
+      /// (index = type - 1).
+      std::vector<unsigned int>
+      cracked_points_by_type() const;
+
       /// Number of interface points in each CohesiveLaw::CrackState.
       std::array<unsigned int, CohesiveLaw::n_crack_states>
       crack_state_counts() const;
