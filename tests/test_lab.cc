@@ -3,10 +3,12 @@
 // the Mohr-Coulomb fit, the plane-strain conversion, and bad input.
 #include <grainczm/base/exceptions.h>
 #include <grainczm/lab/measurements.h>
+#include <grainczm/lab/suite.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 using namespace grainczm;
 using namespace grainczm::Lab;
@@ -155,4 +157,35 @@ TEST(Lab, BrazilianStrength)
 {
   // P/t = 3.6e5 N/m on a 50 mm disc: 2 P / (pi D t) = 4.584 MPa.
   EXPECT_NEAR(brazilian_strength(3.6e5, 0.05), 2 * 3.6e5 / (M_PI * 0.05), 1e-6);
+}
+
+TEST(Lab, ReadsTheStatisticsTableOfARun)
+{
+  // The columns the suite reads, by name, in any order; optional ones
+  // (gauges, crack lengths, types) when present.
+  const std::string path = ::testing::TempDir() + "statistics_lab.csv";
+  std::ofstream(path)
+    << "step,axial_strain,lateral_strain,axial_stress_Pa,points_intact,"
+       "points_softening_tensile,points_softening_shear,"
+       "points_softening_mixed,points_broken_tensile,points_broken_shear,"
+       "points_broken_mixed,gauge_axial_strain,gauge_lateral_strain,"
+       "crack_length_tensile_m,crack_length_shear_m,crack_length_mixed_m,"
+       "cracked_points_type_1,cracked_points_type_2\n"
+       "1,1e-4,2e-5,7e6,10,0,0,0,0,0,0,0.9e-4,2.1e-5,0,0,0,0,0\n"
+       "2,2e-4,4e-5,14e6,7,1,1,1,0,0,0,1.9e-4,4.1e-5,1e-4,2e-4,3e-4,2,1\n";
+  const auto curve = Lab::read_curve(path, false);
+  ASSERT_EQ(curve.size(), 2u);
+  EXPECT_EQ(curve.axial_stress[1], 14e6);
+  EXPECT_EQ(curve.tensile_cracks[1], 2.); // softening tensile + mixed
+  EXPECT_EQ(curve.n_points, 10.);
+  ASSERT_EQ(curve.gauge_axial_strain.size(), 2u);
+  EXPECT_EQ(curve.gauge_lateral_strain[1], 4.1e-5);
+  ASSERT_EQ(curve.final_crack_length.size(), 3u);
+  EXPECT_EQ(curve.final_crack_length[2], 3e-4);
+  ASSERT_EQ(curve.final_cracked_by_type.size(), 2u);
+  // The disc's P/D becomes 2P/(pi D).
+  EXPECT_NEAR(Lab::read_curve(path, true).axial_stress[1],
+              2 / M_PI * 14e6,
+              1e-6);
+  EXPECT_THROW(Lab::read_curve(path + ".missing", false), InputError);
 }

@@ -327,21 +327,42 @@ namespace grainczm
       const double n_interface_points = curve.n_points;
       curve.check(("Test " + test.name).c_str());
       TestResult result;
-      result.test           = test;
-      const Peak peak       = find_peak(curve.axial_stress);
-      result.peak_found     = peak.found;
-      result.largest_stress = peak.stress;
-      result.peak_stress    = peak.stress;
-      result.tensile_cracks = curve.tensile_cracks.back();
-      result.shear_cracks   = curve.shear_cracks.back();
+      result.test            = test;
+      const Peak peak        = find_peak(curve.axial_stress);
+      result.peak_found      = peak.found;
+      result.largest_stress  = peak.stress;
+      result.peak_stress     = peak.stress;
+      result.tensile_cracks  = curve.tensile_cracks.back();
+      result.shear_cracks    = curve.shear_cracks.back();
+      result.crack_length    = curve.final_crack_length;
+      result.cracked_by_type = curve.final_cracked_by_type;
       if (test.kind == TestSpecification::Kind::brazilian)
         return result;
-      result.apparent         = tangent_constants(curve, peak.stress);
-      result.three_d          = three_dimensional(result.apparent);
-      const unsigned int end  = peak.found ? peak.index : curve.size() - 1;
-      result.crack_damage     = crack_damage_stress(curve, end);
       result.crack_initiation = crack_initiation_from_cracks(
         curve, std::max(1., crack_initiation_threshold * n_interface_points));
+      // ISRM tangent at 50 % of the peak; without a peak, 50 % of it is no
+      // defined stress, so the elastic constants are taken where the curve
+      // is elastic: at 50 % of the crack initiation stress (doc/lab.md).
+      const double reference =
+        peak.found ?
+          peak.stress :
+          (result.crack_initiation ? *result.crack_initiation : peak.stress);
+      const auto elastic = [&](const LoadingCurve &c) {
+        return tangent_constants(c, reference);
+      };
+      result.apparent = elastic(curve);
+      result.three_d  = three_dimensional(result.apparent);
+      if (curve.gauge_axial_strain.size() == curve.size())
+        {
+          LoadingCurve gauges   = curve;
+          gauges.axial_strain   = curve.gauge_axial_strain;
+          gauges.lateral_strain = curve.gauge_lateral_strain;
+          result.has_gauges     = true;
+          result.gauge_apparent = elastic(gauges);
+          result.gauge_three_d  = three_dimensional(result.gauge_apparent);
+        }
+      const unsigned int end = peak.found ? peak.index : curve.size() - 1;
+      result.crack_damage    = crack_damage_stress(curve, end);
       result.crack_initiation_volumetric =
         crack_initiation_from_volumetric_strain(curve, result.apparent, end);
       return result;
