@@ -178,7 +178,8 @@ add_test(NAME cli.brazilian_explicit_past_peak
   COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_brazilian_small_explicit.prm
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.brazilian_explicit_past_peak PROPERTIES
-  FIXTURES_SETUP brazilian_explicit)
+  FIXTURES_SETUP brazilian_explicit
+  PASS_REGULAR_EXPRESSION "Stopped post-peak: the axial stress [0-9.]+ MPa is below 0.5 of the peak")
 add_test(NAME cli.brazilian_same_peak
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/compare_peaks.sh 0.03
           output/test_brazilian_implicit/statistics.csv

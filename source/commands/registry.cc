@@ -26,8 +26,10 @@ namespace grainczm
          &declare_mesh_defaults,
          &run_mesh},
         {"run",
-         "load a grain specimen between the platens and solve it step by "
-         "step (Newton, displacement control); statistics.csv, log.txt, VTU",
+         "load a grain specimen between the platens and solve it: implicit "
+         "(Newton with displacement control or arc-length path following) "
+         "or explicit (damped central differences, staged loading); "
+         "statistics.csv, log.txt, VTU",
          &declare_run_defaults,
          &run_run},
         {"suite",
