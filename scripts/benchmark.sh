@@ -51,3 +51,14 @@ echo "the same disc, explicit, to just past the peak"
 ./build/grainczm run tests/cli/run_brazilian_small_explicit.prm | grep -E "^Explicit|^Done"
 awk -F, 'NR > 1 { if ($3 > p) p = $3 } END { printf "  peak P/D %.4g MPa\n", p / 1e6 }' \
   output/test_brazilian_explicit/statistics.csv
+
+# The suite (issue 7): the main job's wall time, per test (target: the
+# whole quick suite under 15 minutes on 2 cores).
+echo
+echo "suite, quick resolution, explicit, 2 processes"
+start=$(date +%s)
+mpirun --oversubscribe -np 2 ./build/grainczm suite prm/lac_du_bonnet.prm > /dev/null
+echo "  whole suite: $(( $(date +%s) - start )) s"
+for log in output/suite/*/log.txt; do
+  echo "  $(basename "$(dirname "$log")"): $(grep '^Done' "$log" | sed 's/;.*//')"
+done
