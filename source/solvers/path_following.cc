@@ -178,13 +178,6 @@ namespace grainczm
     }
 
     template <int dim>
-    PathFollowingParameters::Constraint
-    PathFollowing<dim>::active_constraint() const
-    {
-      return active;
-    }
-
-    template <int dim>
     std::string
     PathFollowing<dim>::solve_displacement(Model::VectorType   &trial,
                                            const double         increment,
@@ -409,7 +402,6 @@ namespace grainczm
               double increment = displacement_increment;
               for (unsigned int cut = 0; cut <= max_cut_backs; ++cut)
                 {
-                  ++step.attempts;
                   trial = u;
                   const std::string failure =
                     solve_displacement(trial, increment, step, timer);
@@ -467,7 +459,6 @@ namespace grainczm
               active = Constraint::displacement;
               for (unsigned int cut = 0; cut <= max_cut_backs; ++cut)
                 {
-                  ++step.attempts;
                   trial = u;
                   if (solve_displacement(
                         trial, displacement_increment / (1 << cut), step, timer)
@@ -494,7 +485,6 @@ namespace grainczm
                              arc_length;
           for (unsigned int cut = 0; cut <= max_cut_backs; ++cut)
             {
-              ++step.attempts;
               trial           = u;
               step.constraint = mode;
               if (solve_bordered(u, trial, mode, target, step, timer))

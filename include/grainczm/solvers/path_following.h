@@ -79,7 +79,6 @@ namespace grainczm
       double       energy_release    = 0.;
       unsigned int iterations        = 0; ///< Newton, of the accepted try
       unsigned int linear_iterations = 0;
-      unsigned int attempts          = 0; ///< tries, cut-backs included
       /// Switches and cut-backs, one line each, for the log.
       std::string notes;
     };
@@ -115,9 +114,6 @@ namespace grainczm
       void
       set_displacement_increment(const double increment);
 
-      /// The constraint the next step will use.
-      PathFollowingParameters::Constraint
-      active_constraint() const;
 
     private:
       using Constraint = PathFollowingParameters::Constraint;
