@@ -447,8 +447,8 @@ namespace grainczm
       rhs.reinit(external_force);
       internal_force.reinit(external_force);
       force_ghost.reinit(owned_dofs, ghost_dofs, communicator);
-      dissipation_ghost.reinit(force_ghost);
-      dissipation_gradient_vector.reinit(external_force);
+      energy_release_ghost.reinit(force_ghost);
+      energy_release_gradient_vector.reinit(external_force);
       platen_load_vector.reinit(external_force);
       dirichlet_platen_load.reinit(external_force);
       u_ghost.reinit(owned_dofs, ghost_dofs, communicator);
@@ -764,8 +764,8 @@ namespace grainczm
       const double *v_local = u_ghost.trilinos_vector()[0];
       double       *f_local = force_ghost.trilinos_vector()[0];
       if (with_tangent)
-        dissipation_ghost.trilinos_vector().PutScalar(0.);
-      double *g_local         = dissipation_ghost.trilinos_vector()[0];
+        energy_release_ghost.trilinos_vector().PutScalar(0.);
+      double *g_local         = energy_release_ghost.trilinos_vector()[0];
       trial_dissipation_local = 0.;
       trial_release_local     = 0.;
 
@@ -809,7 +809,7 @@ namespace grainczm
           // (On the damage surface: at the committed state itself too, so
           // that the constraint's gradient is there at a step's start.)
           const bool     growing = response.history.on_damage_surface;
-          Tensor<1, dim> dissipation_gradient;
+          Tensor<1, dim> release_gradient;
           point.trial_dissipation = 0.;
           double release          = 0.;
           if (trial_damaged && !growing)
@@ -820,7 +820,7 @@ namespace grainczm
                 point.weight * response.frictional_dissipation;
               release = point.trial_dissipation;
               if (with_tangent)
-                dissipation_gradient = response.frictional_dissipation_gradient;
+                release_gradient = response.frictional_dissipation_gradient;
             }
           else
             {
@@ -839,15 +839,15 @@ namespace grainczm
                     release :
                     work + point.work - point.weight * response.stored_energy;
               if (with_tangent)
-                dissipation_gradient =
+                release_gradient =
                   0.5 * (point.committed_traction + response.traction) +
                   0.5 * transpose(response.tangent) * step -
                   response.stored_energy_gradient;
             }
           trial_release_local += release;
           trial_dissipation_local += point.trial_dissipation;
-          const Tensor<1, dim> dissipation_force =
-            point.weight * transpose(point.rotation) * dissipation_gradient;
+          const Tensor<1, dim> release_force =
+            point.weight * transpose(point.rotation) * release_gradient;
           const Tensor<1, dim> force =
             point.weight * transpose(point.rotation) * response.traction;
           // Local DoF order: for each pair k, dim DoFs of a then dim of b;
@@ -869,7 +869,7 @@ namespace grainczm
                   if (with_tangent)
                     g_local[side == 0 ? point.ghost_a[k][c] :
                                         point.ghost_b[k][c]] +=
-                      factor[i] * dissipation_force[c];
+                      factor[i] * release_force[c];
                 }
           if (with_tangent)
             {
@@ -950,14 +950,14 @@ namespace grainczm
         if (with_tangent)
           {
             platen_load_vector.compress(VectorOperation::add);
-            dissipation_gradient_vector.trilinos_vector().PutScalar(0.);
+            energy_release_gradient_vector.trilinos_vector().PutScalar(0.);
             const int error =
-              dissipation_gradient_vector.trilinos_vector().Export(
-                dissipation_ghost.trilinos_vector(),
+              energy_release_gradient_vector.trilinos_vector().Export(
+                energy_release_ghost.trilinos_vector(),
                 *ghost_importer,
                 Epetra_AddLocalAlso);
             AssertThrow(error == 0, ExcTrilinosError(error));
-            distribute_correction(dissipation_gradient_vector);
+            distribute_correction(energy_release_gradient_vector);
           }
       }
 
@@ -1122,7 +1122,7 @@ namespace grainczm
     const VectorType &
     GrainModel<dim>::energy_release_gradient() const
     {
-      return dissipation_gradient_vector;
+      return energy_release_gradient_vector;
     }
 
     template <int dim>

@@ -425,7 +425,7 @@ namespace grainczm
       VectorType force_ghost;
       /// Path following: the dissipation gradient (and its ghosted
       /// assembly), the platen load vector and its constant Dirichlet part.
-      VectorType dissipation_gradient_vector, dissipation_ghost,
+      VectorType energy_release_gradient_vector, energy_release_ghost,
         platen_load_vector, dirichlet_platen_load;
       double trial_dissipation_local = 0., trial_release_local = 0.;
       /// Built once: deal.II's vector assignment would build one per import.
