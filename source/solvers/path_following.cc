@@ -238,28 +238,39 @@ namespace grainczm
       };
       const bool        dissipation = constraint == Constraint::dissipation;
       Model::VectorType x_r = model.create_vector(), x_f = x_r, increment = x_r,
-                        start = x_r;
-      double load             = lambda;
-      step.path_increment     = target;
+                        start    = x_r;
+      double load                = lambda;
+      step.path_increment        = target;
+      const double phi_tolerance = parameters.constraint_tolerance *
+                                   (dissipation ? target : target * target);
+      // Assembles at (trial, load); returns the relative residual and the
+      // constraint phi, and leaves the increment from u in `increment`.
+      const auto evaluate = [&](const bool with_tangent) {
+        model.set_platen_shortening(load);
+        model.apply_boundary_values(trial);
+        {
+          const auto scope = timed(with_tangent ? "assembly with tangent" :
+                                                  "assembly of the residual");
+          model.assemble(trial, with_tangent);
+        }
+        increment = trial;
+        increment -= u;
+        model.distribute_correction(increment);
+        return std::make_pair(model.right_hand_side().l2_norm() /
+                                model.force_scale(),
+                              dissipation ?
+                                model.trial_energy_release() - target :
+                                increment.norm_sqr() - target * target);
+      };
+      // (|r| / scale)^2 + (phi / its tolerance)^2, scaled alike.
+      const auto merit_of = [&](const double r, const double p) {
+        return r * r +
+               p * p / (phi_tolerance * phi_tolerance) *
+                 (newton_parameters.tolerance * newton_parameters.tolerance);
+      };
       for (unsigned int iteration = 0;; ++iteration)
         {
-          model.set_platen_shortening(load);
-          model.apply_boundary_values(trial);
-          {
-            const auto scope = timed("assembly with tangent");
-            model.assemble(trial, true);
-          }
-          increment = trial;
-          increment -= u;
-          model.distribute_correction(increment);
-          const double residual =
-            model.right_hand_side().l2_norm() / model.force_scale();
-          // The constraint phi and its tolerance.
-          const double phi           = dissipation ?
-                                         model.trial_energy_release() - target :
-                                         increment.norm_sqr() - target * target;
-          const double phi_tolerance = parameters.constraint_tolerance *
-                                       (dissipation ? target : target * target);
+          const auto [residual, phi] = evaluate(true);
           if (iteration > 0 && residual < newton_parameters.tolerance &&
               std::abs(phi) < phi_tolerance)
             {
@@ -320,10 +331,7 @@ namespace grainczm
           // scale)^2: the full correction whenever it lowers the merit;
           // interface points and contact nodes that switch state otherwise
           // make the bordered iteration cycle between two states.
-          const double merit =
-            residual * residual +
-            phi * phi / (phi_tolerance * phi_tolerance) *
-              (newton_parameters.tolerance * newton_parameters.tolerance);
+          const double merit  = merit_of(residual, phi);
           start               = trial;
           const double from   = load;
           double       length = 1.;
@@ -335,24 +343,8 @@ namespace grainczm
               load = from + length * d_load;
               if (halving == newton_parameters.max_line_search_halvings)
                 break;
-              model.set_platen_shortening(load);
-              model.apply_boundary_values(trial);
-              {
-                const auto scope = timed("assembly of the residual");
-                model.assemble(trial, false);
-              }
-              const double r =
-                model.right_hand_side().l2_norm() / model.force_scale();
-              increment = trial;
-              increment -= u;
-              model.distribute_correction(increment);
-              const double p = dissipation ?
-                                 model.trial_energy_release() - target :
-                                 increment.norm_sqr() - target * target;
-              if (r * r + p * p / (phi_tolerance * phi_tolerance) *
-                            (newton_parameters.tolerance *
-                             newton_parameters.tolerance) <
-                  merit)
+              const auto [r, p] = evaluate(false);
+              if (merit_of(r, p) < merit)
                 break;
               length /= 2;
             }
