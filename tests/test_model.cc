@@ -3,6 +3,8 @@
 // blocks apart across one cohesive interface.
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <grainczm/base/exceptions.h>
 #include <grainczm/base/parameter_file.h>
@@ -12,6 +14,7 @@
 #include <grainczm/mesh/grain_mesh.h>
 #include <grainczm/mesh/grain_mesh_reader.h>
 #include <grainczm/model/grain_model.h>
+#include <grainczm/model/node_block_stiffness.h>
 #include <grainczm/solvers/newton.h>
 
 #include "model_fixtures.h"
@@ -379,4 +382,102 @@ TEST(Model, MaterialIdWithoutMaterialIsNamed)
                 std::string::npos)
         << error.what();
     }
+}
+
+// The explicit solver's layout (interface points in DoF order, K_grains u by
+// node blocks) must give the residual of the mesh-order layout with Epetra's
+// product, to rounding, for a displacement that opens, closes and shears
+// interfaces, with both interface quadratures.
+TEST(Model, ExplicitLayoutGivesTheSameResidual)
+{
+  using Quadrature = Model::ModelParameters::InterfaceQuadrature;
+  for (const auto quadrature : {Quadrature::nodal, Quadrature::gauss})
+    {
+      Specimen specimen(3,
+                        4,
+                        1e-3,
+                        rock(2.3e5, 10),
+                        Model::ModelParameters::PlatenCondition::contact,
+                        0.1,
+                        quadrature);
+      auto    &model = *specimen.model;
+      model.set_platen_shortening(2e-6);
+      Model::VectorType u = model.create_vector();
+      for (const auto i : u.locally_owned_elements())
+        u(i) = 2e-7 * std::sin(0.37 * i) - 1e-6 * 0.5;
+      u.compress(dealii::VectorOperation::insert);
+      model.apply_boundary_values(u);
+      model.assemble(u, false);
+      const Model::VectorType mesh_order = model.right_hand_side();
+      EXPECT_EQ(model.grain_product(), "CSR (Epetra)");
+
+      model.order_for_explicit_steps();
+      EXPECT_EQ(model.grain_product().find("2x2 node blocks"), 0u)
+        << model.grain_product();
+      model.assemble(u, false);
+      Model::VectorType difference = model.right_hand_side();
+      difference -= mesh_order;
+      ASSERT_GT(mesh_order.l2_norm(), 0.);
+      EXPECT_LT(difference.l2_norm(), 1e-12 * mesh_order.l2_norm())
+        << "residual " << mesh_order.l2_norm() << ", difference "
+        << difference.l2_norm();
+    }
+}
+
+// NodeBlockStiffness on a matrix without symmetry or regular structure:
+// the same product as Epetra's, and the layout check refuses a matrix whose
+// owned rows do not come in whole nodes.
+TEST(Model, NodeBlocksMultiplyLikeTheMatrix)
+{
+  const unsigned int n_nodes = 40, n_dofs = 2 * n_nodes;
+  dealii::IndexSet   owned(n_dofs);
+  owned.add_range(0, n_dofs);
+  dealii::DynamicSparsityPattern pattern(n_dofs, n_dofs);
+  const auto coupled = [](const unsigned int a, const unsigned int b) {
+    return a == b || (a * 7 + b * 3) % 5 == 0;
+  };
+  for (unsigned int a = 0; a < n_nodes; ++a)
+    for (unsigned int b = 0; b < n_nodes; ++b)
+      if (coupled(a, b))
+        for (unsigned int i = 0; i < 2; ++i)
+          for (unsigned int j = 0; j < 2; ++j)
+            pattern.add(2 * a + i, 2 * b + j);
+  dealii::TrilinosWrappers::SparseMatrix matrix;
+  matrix.reinit(owned, owned, pattern, MPI_COMM_SELF);
+  for (unsigned int a = 0; a < n_nodes; ++a)
+    for (unsigned int b = 0; b < n_nodes; ++b)
+      if (coupled(a, b))
+        for (unsigned int i = 0; i < 2; ++i)
+          for (unsigned int j = 0; j < 2; ++j)
+            matrix.set(2 * a + i,
+                       2 * b + j,
+                       std::sin(1.3 * (2 * a + i) + 0.7 * (2 * b + j)));
+  matrix.compress(dealii::VectorOperation::insert);
+
+  Model::VectorType u(owned, MPI_COMM_SELF), expected(owned, MPI_COMM_SELF);
+  for (unsigned int i = 0; i < n_dofs; ++i)
+    u(i) = std::cos(0.9 * i);
+  matrix.vmult(expected, u);
+
+  Model::NodeBlockStiffness<2> blocks;
+  blocks.reinit(matrix, u.trilinos_vector().Map(), u.trilinos_vector().Map());
+  ASSERT_TRUE(blocks.applicable());
+  Model::VectorType product(owned, MPI_COMM_SELF);
+  blocks.vmult(u.trilinos_vector()[0], product.trilinos_vector()[0]);
+  product -= expected;
+  EXPECT_LT(product.l2_norm(), 1e-13 * expected.l2_norm());
+
+  // An odd number of owned rows cannot be whole nodes.
+  dealii::IndexSet odd(n_dofs - 1);
+  odd.add_range(0, n_dofs - 1);
+  dealii::DynamicSparsityPattern odd_pattern(n_dofs - 1, n_dofs - 1);
+  for (unsigned int i = 0; i < n_dofs - 1; ++i)
+    odd_pattern.add(i, i);
+  dealii::TrilinosWrappers::SparseMatrix odd_matrix;
+  odd_matrix.reinit(odd, odd, odd_pattern, MPI_COMM_SELF);
+  Model::VectorType odd_vector(odd, MPI_COMM_SELF);
+  blocks.reinit(odd_matrix,
+                odd_vector.trilinos_vector().Map(),
+                odd_vector.trilinos_vector().Map());
+  EXPECT_FALSE(blocks.applicable());
 }

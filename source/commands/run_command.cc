@@ -342,7 +342,8 @@ namespace grainczm
           on_root(communicator, [&]() { statistics.emplace(out, columns); });
           dealii::Timer                timer;
           Solvers::ExplicitDynamics<2> solver(model, explicit_parameters);
-          log << "Explicit: " << solver.time_step_report() << "\n";
+          log << "Explicit: " << solver.time_step_report() << "; K_grains u by "
+              << model.grain_product() << "\n";
           const double increment   = run.final_shortening / run.n_steps;
           double       peak_stress = 0.;
           unsigned int last_stage  = run.n_steps;

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numeric>
 #include <type_traits>
 
 namespace grainczm
@@ -551,6 +552,10 @@ namespace grainczm
       grain_stiffness.vmult(dirichlet_platen_load, platen_motion);
       dirichlet_platen_load *= -1.;
       distribute_correction(dirichlet_platen_load);
+
+      grain_blocks.reinit(grain_stiffness,
+                          rhs.trilinos_vector().Map(),
+                          u_ghost.trilinos_vector().Map());
     }
 
     template <int dim>
@@ -607,6 +612,46 @@ namespace grainczm
     GrainModel<dim>::n_interface_points() const
     {
       return points.size();
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::order_for_explicit_steps()
+    {
+      // Segments in the order of their first DoF, so that the gather and
+      // scatter of every step walk the displacement and force vectors
+      // forwards rather than jumping across them (doc/performance.md). The
+      // two points of a segment stay adjacent: snapshots draw one line cell
+      // per pair. Points carry their state and local indices along.
+      const unsigned int        n_segments = points.size() / 2;
+      std::vector<unsigned int> order(n_segments);
+      std::iota(order.begin(), order.end(), 0u);
+      std::stable_sort(order.begin(),
+                       order.end(),
+                       [this](const unsigned int i, const unsigned int j) {
+                         return points[2 * i].dofs_a[0][0] <
+                                points[2 * j].dofs_a[0][0];
+                       });
+      std::vector<InterfacePoint<dim>> sorted;
+      sorted.reserve(points.size());
+      for (const unsigned int segment : order)
+        {
+          sorted.push_back(points[2 * segment]);
+          sorted.push_back(points[2 * segment + 1]);
+        }
+      points.swap(sorted);
+      use_node_blocks = grain_blocks.applicable();
+    }
+
+    template <int dim>
+    std::string
+    GrainModel<dim>::grain_product() const
+    {
+      if (!use_node_blocks)
+        return "CSR (Epetra)";
+      const auto n = Utilities::MPI::sum(grain_blocks.n_blocks(), communicator);
+      return std::to_string(dim) + "x" + std::to_string(dim) +
+             " node blocks (" + std::to_string(n) + ")";
     }
 
     template <int dim>
@@ -703,7 +748,14 @@ namespace grainczm
       prescribed_work.clear();
       for (const auto &entry : prescribed)
         if (owned_dofs.is_element(entry.first))
-          prescribed_work.push_back({entry.first, 0., 0., 0., 0.});
+          prescribed_work.push_back(
+            {entry.first,
+             0.,
+             0.,
+             0.,
+             0.,
+             static_cast<unsigned int>(
+               owned_dofs.index_within_set(entry.first))});
     }
 
     template <int dim>
@@ -754,8 +806,14 @@ namespace grainczm
     GrainModel<dim>::assemble(const VectorType &u, const bool with_tangent)
     {
       ghosted(u); // imports into u_ghost, read below by local index
-      // Grains: linear, K_grains u.
-      grain_stiffness.vmult(internal_force, u);
+      // Grains: linear, K_grains u (by node blocks from u_ghost for the
+      // explicit solver, see NodeBlockStiffness and
+      // order_for_explicit_steps()).
+      if (use_node_blocks)
+        grain_blocks.vmult(u_ghost.trilinos_vector()[0],
+                           internal_force.trilinos_vector()[0]);
+      else
+        grain_stiffness.vmult(internal_force, u);
       if (with_tangent)
         system_matrix.copy_from(grain_stiffness);
       // Interface and contact forces go into the ghosted layout (rows owned
@@ -775,8 +833,21 @@ namespace grainczm
         2 * dim * InterfacePoint<dim>::max_pairs;
       FullMatrix<double>                   point_matrix;
       std::vector<types::global_dof_index> local;
-      for (auto &point : points)
+      // The far side's entries of u and of the forces: fetched a few points
+      // ahead, since the two grains of a pair are numbered apart and these
+      // reads otherwise wait on memory (doc/performance.md).
+      constexpr std::size_t prefetch_distance = 8;
+      for (std::size_t index = 0; index < points.size(); ++index)
         {
+          auto &point = points[index];
+          if (index + prefetch_distance < points.size())
+            {
+              const auto &ahead = points[index + prefetch_distance];
+              __builtin_prefetch(v_local + ahead.ghost_a[0][0]);
+              __builtin_prefetch(f_local + ahead.ghost_a[0][0], 1);
+              __builtin_prefetch(v_local + ahead.ghost_b[0][0]);
+              __builtin_prefetch(f_local + ahead.ghost_b[0][0], 1);
+            }
           if (!point.owned)
             continue;
           Tensor<1, dim> global_jump;
@@ -964,11 +1035,13 @@ namespace grainczm
       // What the supports and platens do on the specimen, for its external
       // work: the reactions on the prescribed DoFs (f_int - f_ext there)
       // and the contact forces on the nodes, with the displacements.
+      const double *internal = internal_force.trilinos_vector()[0];
+      const double *external = external_force.trilinos_vector()[0];
+      const double *u_owned  = u.trilinos_vector()[0];
       for (auto &entry : prescribed_work)
         {
-          entry.trial_force =
-            internal_force[entry.dof] - external_force[entry.dof];
-          entry.trial_displacement = u[entry.dof];
+          entry.trial_force = internal[entry.local] - external[entry.local];
+          entry.trial_displacement = u_owned[entry.local];
         }
       for (auto &node : contact_nodes)
         if (node.owned)
@@ -986,13 +1059,17 @@ namespace grainczm
       if (parameters.confining_stress > 0)
         trial_confinement_work = external_force * u;
 
-      // Residual on the free DoFs; prescribed rows become identities.
-      rhs = external_force;
-      rhs -= internal_force;
-      for (const auto &entry : prescribed)
-        if (owned_dofs.is_element(entry.first))
-          rhs(entry.first) = 0.;
-      rhs.compress(VectorOperation::insert);
+      // Residual on the free DoFs; prescribed rows become identities. By
+      // plain arrays in one pass: every entry is owned, so there is nothing
+      // to communicate.
+      {
+        double           *r = rhs.trilinos_vector()[0];
+        const std::size_t n = owned_dofs.n_elements();
+        for (std::size_t i = 0; i < n; ++i)
+          r[i] = external[i] - internal[i];
+        for (const auto &entry : prescribed_work)
+          r[entry.local] = 0.;
+      }
       if (with_tangent)
         {
           system_matrix.compress(VectorOperation::add);
@@ -1219,6 +1296,19 @@ namespace grainczm
     double
     GrainModel<dim>::mean_boundary_force() const
     {
+      const auto   sums     = local_boundary_force_sums();
+      const double local[2] = {sums.first, sums.second};
+      double       global[2];
+      Utilities::MPI::sum(ArrayView<const double>(local, 2),
+                          communicator,
+                          ArrayView<double>(global, 2));
+      return global[1] > 0 ? global[0] / global[1] : 0.;
+    }
+
+    template <int dim>
+    std::pair<double, double>
+    GrainModel<dim>::local_boundary_force_sums() const
+    {
       double local[2] = {0, 0}; // sum of magnitudes, number of loaded DoFs
       for (const auto &entry : prescribed_work)
         if (entry.trial_force != 0)
@@ -1232,11 +1322,7 @@ namespace grainczm
             local[0] += std::hypot(node.trial_force[0], node.trial_force[1]);
             local[1] += 1;
           }
-      double global[2];
-      Utilities::MPI::sum(ArrayView<const double>(local, 2),
-                          communicator,
-                          ArrayView<double>(global, 2));
-      return global[1] > 0 ? global[0] / global[1] : 0.;
+      return {local[0], local[1]};
     }
 
     template <int dim>

@@ -7,6 +7,7 @@
 #include <Epetra_Map.h>
 
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 namespace grainczm
@@ -125,12 +126,26 @@ namespace grainczm
         , velocity(model.create_vector())
         , mass(model.lumped_mass(parameters.mass_scaling))
     {
+      model.order_for_explicit_steps();
       // Prescribed DoFs follow the platens; the others are integrated.
       const Epetra_BlockMap &map = u.trilinos_vector().Map();
-      free.assign(map.NumMyElements(), true);
+      const unsigned int     n   = map.NumMyElements();
+      free_mask.assign(n, 1.);
       for (const auto &entry : model.prescribed_dofs())
         if (map.MyGID(static_cast<int>(entry.first)))
-          free[map.LID(static_cast<int>(entry.first))] = false;
+          free_mask[map.LID(static_cast<int>(entry.first))] = 0.;
+      lumped_mass.resize(n);
+      free_inverse_mass.resize(n);
+      const double *m = mass.trilinos_vector()[0];
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          lumped_mass[i]       = m[i];
+          free_inverse_mass[i] = free_mask[i] / m[i];
+        }
+      n_free = dealii::Utilities::MPI::sum(std::accumulate(free_mask.begin(),
+                                                           free_mask.end(),
+                                                           0.),
+                                           model.get_communicator());
       model.set_platen_shortening(0.);
       model.apply_boundary_values(u);
       update_time_step();
@@ -182,62 +197,76 @@ namespace grainczm
       // Forces at u_n; the history follows every step.
       model.assemble(u, false);
       model.commit();
-      const double *force      = model.right_hand_side().trilinos_vector()[0];
-      const double *m          = mass.trilinos_vector()[0];
-      double       *v          = velocity.trilinos_vector()[0];
-      double       *x          = u.trilinos_vector()[0];
-      double        local[3]   = {0, 0, 0}; // |F|, free DoFs, kinetic energy
-      double        dissipated = 0;
-      const double  alpha      = parameters.local_damping;
-      for (unsigned int i = 0; i < free.size(); ++i)
+      const double *force = model.right_hand_side().trilinos_vector()[0];
+      double       *v     = velocity.trilinos_vector()[0];
+      double       *x     = u.trilinos_vector()[0];
+      // One pass over the DoFs (the step is bound by memory traffic):
+      // prescribed DoFs have free_inverse_mass 0 and so keep v = 0, and
+      // free_mask 0 keeps their reactions out of the unbalanced force.
+      double     sum_force = 0, kinetic = 0, dissipated = 0;
+      const auto advance = [&](const auto damping_of) {
+        for (unsigned int i = 0; i < free_mask.size(); ++i)
+          {
+            const double f       = force[i];
+            const double damping = damping_of(f, v[i], i);
+            const double v_new =
+              v[i] + dt * (f + damping) * free_inverse_mass[i];
+            const double v_mid = 0.5 * (v[i] + v_new);
+            dissipated -= damping * v_mid * dt;
+            sum_force += free_mask[i] * std::abs(f);
+            kinetic += lumped_mass[i] * v_mid * v_mid;
+            v[i] = v_new;
+            x[i] += dt * v_new;
+          }
+      };
+      const double alpha = parameters.local_damping;
+      switch (parameters.damping)
         {
-          if (!free[i])
-            continue;
-          double damping = 0;
-          switch (parameters.damping)
+          case ExplicitParameters::Damping::local:
+            advance([alpha](const double f, const double vi, unsigned int) {
+              return vi > 0 ? -alpha * std::abs(f) :
+                     vi < 0 ? alpha * std::abs(f) :
+                              0.;
+            });
+            break;
+          case ExplicitParameters::Damping::viscous:
             {
-              case ExplicitParameters::Damping::local:
-                damping = v[i] > 0 ? -alpha * std::abs(force[i]) :
-                          v[i] < 0 ? alpha * std::abs(force[i]) :
-                                     0.;
-                break;
-              case ExplicitParameters::Damping::viscous:
-                damping = -parameters.viscous_damping * m[i] * v[i];
-                break;
-              default:
-                break;
+              const double c = parameters.viscous_damping;
+              advance([this, c](double, const double vi, const unsigned int i) {
+                return -c * lumped_mass[i] * vi;
+              });
+              break;
             }
-          const double v_new = v[i] + dt * (force[i] + damping) / m[i];
-          const double v_mid = 0.5 * (v[i] + v_new);
-          dissipated -= damping * v_mid * dt;
-          local[0] += std::abs(force[i]);
-          local[1] += 1;
-          local[2] += 0.5 * m[i] * v_mid * v_mid;
-          v[i] = v_new;
-          x[i] += dt * v_new;
+          default:
+            advance([](double, double, unsigned int) { return 0.; });
+            break;
         }
-      double global[3];
-      dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 3),
+      // One reduction per step for every global figure the step needs.
+      const auto   boundary_local = model.local_boundary_force_sums();
+      const double local[5]       = {sum_force,
+                                     0.5 * kinetic,
+                                     dissipated,
+                                     boundary_local.first,
+                                     boundary_local.second};
+      double       global[5];
+      dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 5),
                                   model.get_communicator(),
-                                  dealii::ArrayView<double>(global, 3));
-      damping_energy +=
-        dealii::Utilities::MPI::sum(dissipated, model.get_communicator());
-      // Mean unbalanced force over the mean force the platens apply (in
-      // equilibrium f_int vanishes at the free DoFs, so it cannot be the
-      // scale).
-      const double boundary = model.mean_boundary_force();
+                                  dealii::ArrayView<double>(global, 5));
+      double kinetic_energy = global[1];
+      damping_energy += global[2];
+      const double boundary = global[4] > 0 ? global[3] / global[4] : 0.;
       last_ratio =
-        boundary > 0 && global[1] > 0 ? global[0] / global[1] / boundary : 0.;
+        boundary > 0 && n_free > 0 ? global[0] / n_free / boundary : 0.;
       // Kinetic damping: at a peak of the kinetic energy the motion is
       // stopped; the energy taken out counts as damping.
       if (parameters.damping == ExplicitParameters::Damping::kinetic &&
-          global[2] < last_kinetic)
+          kinetic_energy < last_kinetic)
         {
-          damping_energy += global[2];
-          velocity  = 0.;
-          global[2] = 0.;
+          damping_energy += kinetic_energy;
+          velocity       = 0.;
+          kinetic_energy = 0.;
         }
-      last_kinetic = global[2];
+      last_kinetic = kinetic_energy;
       platen += speed * dt;
       current_time += dt;
       model.set_platen_shortening(platen);

@@ -17,6 +17,7 @@
 
 #include <grainczm/cohesive_law/cohesive_law.h>
 #include <grainczm/mesh/grain_mesh_reader.h>
+#include <grainczm/model/node_block_stiffness.h>
 
 #include <Epetra_Import.h>
 
@@ -97,7 +98,7 @@ namespace grainczm
       /// Whether this process evaluates the point (it owns dofs_a[0][0]).
       bool owned;
       /// Local indices of dofs_a/b in the ghosted vectors (owned points).
-      std::array<std::array<int, dim>, max_pairs> ghost_a, ghost_b;
+      std::array<std::array<int, dim>, max_pairs> ghost_a{}, ghost_b{};
       /// Rows: normal (from grain a to grain b), tangent(s).
       dealii::Tensor<2, dim>    rotation;
       double                    weight;   ///< tributary length [m]
@@ -164,6 +165,22 @@ namespace grainczm
 
       unsigned int
       n_interface_points() const;
+
+      /// How the residual forms K_grains u: "node blocks (n)" or "CSR".
+      std::string
+      grain_product() const;
+
+      /**
+       * Lays the model out for many cheap residuals (the explicit solver):
+       * interface points in the order of their DoFs, K_grains u by node
+       * blocks. The results change only by rounding. The implicit solver
+       * keeps the mesh order and Epetra's product: its path through the
+       * snap-backs of a brittle specimen is sensitive to rounding
+       * (doc/path_following.md, known limits), and its cost is the linear
+       * solve anyway.
+       */
+      void
+      order_for_explicit_steps();
 
       /// Dirichlet values for a platen displacement: the top platen moves
       /// down by @p shortening (negative pulls), the bottom one stays.
@@ -273,6 +290,12 @@ namespace grainczm
       /// nodes in contact) [N/m]; 0 when nothing is loaded.
       double
       mean_boundary_force() const;
+
+      /// This process's part of mean_boundary_force(): the sum of the
+      /// magnitudes and the number of loaded DoFs, to be summed over the
+      /// processes by the caller (one reduction for several figures).
+      std::pair<double, double>
+      local_boundary_force_sums() const;
 
       /**
        * Energy the interfaces dissipate between the committed state and
@@ -416,11 +439,16 @@ namespace grainczm
         dealii::types::global_dof_index dof;
         double committed_force, trial_force, committed_displacement,
           trial_displacement;
+        /// Index of dof in this process's owned entries.
+        unsigned int local;
       };
       std::vector<PrescribedWork> prescribed_work;
       MatrixType                  grain_stiffness, system_matrix;
-      VectorType                  rhs, internal_force, external_force;
-      mutable VectorType          u_ghost;
+      /// grain_stiffness by node blocks, for the residual's K_grains u.
+      NodeBlockStiffness<dim> grain_blocks;
+      bool                    use_node_blocks = false;
+      VectorType              rhs, internal_force, external_force;
+      mutable VectorType      u_ghost;
       /// Interface and contact forces in the ghosted layout.
       VectorType force_ghost;
       /// Path following: the dissipation gradient (and its ghosted
