@@ -134,14 +134,10 @@ namespace grainczm
       for (const auto &entry : model.prescribed_dofs())
         if (map.MyGID(static_cast<int>(entry.first)))
           free_mask[map.LID(static_cast<int>(entry.first))] = 0.;
-      lumped_mass.resize(n);
       free_inverse_mass.resize(n);
       const double *m = mass.trilinos_vector()[0];
       for (unsigned int i = 0; i < n; ++i)
-        {
-          lumped_mass[i]       = m[i];
-          free_inverse_mass[i] = free_mask[i] / m[i];
-        }
+        free_inverse_mass[i] = free_mask[i] / m[i];
       n_free = dealii::Utilities::MPI::sum(std::accumulate(free_mask.begin(),
                                                            free_mask.end(),
                                                            0.),
@@ -198,6 +194,7 @@ namespace grainczm
       model.assemble(u, false);
       model.commit();
       const double *force = model.right_hand_side().trilinos_vector()[0];
+      const double *m     = mass.trilinos_vector()[0];
       double       *v     = velocity.trilinos_vector()[0];
       double       *x     = u.trilinos_vector()[0];
       // One pass over the DoFs (the step is bound by memory traffic):
@@ -214,7 +211,7 @@ namespace grainczm
             const double v_mid = 0.5 * (v[i] + v_new);
             dissipated -= damping * v_mid * dt;
             sum_force += free_mask[i] * std::abs(f);
-            kinetic += lumped_mass[i] * v_mid * v_mid;
+            kinetic += m[i] * v_mid * v_mid;
             v[i] = v_new;
             x[i] += dt * v_new;
           }
@@ -232,8 +229,8 @@ namespace grainczm
           case ExplicitParameters::Damping::viscous:
             {
               const double c = parameters.viscous_damping;
-              advance([this, c](double, const double vi, const unsigned int i) {
-                return -c * lumped_mass[i] * vi;
+              advance([m, c](double, const double vi, const unsigned int i) {
+                return -c * m[i] * vi;
               });
               break;
             }

@@ -105,9 +105,9 @@ namespace grainczm
       Model::GrainModel<dim> &model;
       ExplicitParameters      parameters;
       Model::VectorType       u, velocity, mass;
-      /// Per local entry: 1 if free, 0 if prescribed; the lumped mass; and
-      /// the free entries' inverse mass (0 on prescribed ones).
-      std::vector<double> free_mask, lumped_mass, free_inverse_mass;
+      /// Per local entry: 1 if free, 0 if prescribed; and the free
+      /// entries' inverse mass (0 on prescribed ones).
+      std::vector<double> free_mask, free_inverse_mass;
       /// Free DoFs over all processes.
       double        n_free = 0;
       double        dt, current_time = 0, platen = 0, damping_energy = 0;
