@@ -166,7 +166,8 @@ namespace grainczm
       unsigned int
       n_interface_points() const;
 
-      /// How the residual forms K_grains u: "node blocks (n)" or "CSR".
+      /// How the residual forms K_grains u, for the log: "2x2 node blocks
+      /// (n)" after order_for_explicit_steps(), else "CSR (Epetra)".
       std::string
       grain_product() const;
 
