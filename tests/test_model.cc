@@ -424,6 +424,64 @@ TEST(Model, ExplicitLayoutGivesTheSameResidual)
     }
 }
 
+// The explicit steps' fused pass, assemble_and_commit(), must leave the
+// model as assemble(u, false) then commit() do: the same committed history,
+// traction and energies of every point, over steps that damage interfaces.
+TEST(Model, AssembleAndCommitIsAssembleThenCommit)
+{
+  const auto make = [] {
+    return Specimen(3,
+                    4,
+                    1e-3,
+                    rock(2.3e5, 10),
+                    Model::ModelParameters::PlatenCondition::contact,
+                    0.1,
+                    Model::ModelParameters::InterfaceQuadrature::nodal);
+  };
+  Specimen two_passes = make(), one_pass = make();
+  for (unsigned int step = 1; step <= 3; ++step)
+    for (Specimen *specimen : {&two_passes, &one_pass})
+      {
+        auto &model = *specimen->model;
+        model.set_platen_shortening(1e-6 * step);
+        Model::VectorType u = model.create_vector();
+        for (const auto i : u.locally_owned_elements())
+          u(i) = 1e-7 * step * std::sin(0.37 * i) - 5e-7 * step;
+        u.compress(dealii::VectorOperation::insert);
+        model.apply_boundary_values(u);
+        if (specimen == &two_passes)
+          {
+            model.assemble(u, false);
+            model.commit();
+          }
+        else
+          model.assemble_and_commit(u);
+      }
+  const auto &a = two_passes.model->interface_points();
+  const auto &b = one_pass.model->interface_points();
+  ASSERT_EQ(a.size(), b.size());
+  unsigned int damaged = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].owned)
+      {
+        damaged += a[i].committed.max_damage > 0;
+        EXPECT_EQ(a[i].committed.max_damage, b[i].committed.max_damage) << i;
+        EXPECT_EQ(a[i].committed_traction, b[i].committed_traction) << i;
+        EXPECT_EQ(a[i].committed_jump, b[i].committed_jump) << i;
+        EXPECT_EQ(a[i].work, b[i].work) << i;
+        EXPECT_EQ(a[i].dissipated, b[i].dissipated) << i;
+      }
+  EXPECT_GT(dealii::Utilities::MPI::sum(damaged, MPI_COMM_WORLD), 0u)
+    << "the steps must damage interfaces for the comparison to mean much";
+  EXPECT_EQ(two_passes.model->interface_work(),
+            one_pass.model->interface_work());
+  EXPECT_EQ(two_passes.model->dissipated_energy(),
+            one_pass.model->dissipated_energy());
+  EXPECT_EQ(two_passes.model->external_work(), one_pass.model->external_work());
+  // (The displacements are not in equilibrium: the work has any sign.)
+  EXPECT_NE(one_pass.model->external_work(), 0.);
+}
+
 // NodeBlockStiffness on a matrix without symmetry or regular structure:
 // the same product as Epetra's, and the layout check refuses a matrix whose
 // owned rows do not come in whole nodes.

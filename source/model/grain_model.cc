@@ -954,6 +954,20 @@ namespace grainczm
                     factor[i] * factor[j] * k[i % dim][j % dim];
               system_matrix.add(local, point_matrix);
             }
+          if (commit_while_assembling) // as commit() does, point by point
+            {
+              const double work =
+                point.weight * 0.5 *
+                ((point.committed_traction + point.trial_traction) *
+                 (point.trial_jump - point.committed_jump));
+              committed_interface_work += work;
+              point.work += work;
+              point.committed               = point.trial;
+              point.committed_jump          = point.trial_jump;
+              point.committed_traction      = point.trial_traction;
+              point.committed_stored_energy = point.trial_stored_energy;
+              point.dissipated += point.trial_dissipation;
+            }
         }
 
       if (with_tangent)
@@ -1141,6 +1155,23 @@ namespace grainczm
             point.committed_stored_energy = point.trial_stored_energy;
             point.dissipated += point.trial_dissipation;
           }
+      commit_boundaries();
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::assemble_and_commit(const VectorType &u)
+    {
+      commit_while_assembling = true;
+      assemble(u, false);
+      commit_while_assembling = false;
+      commit_boundaries();
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::commit_boundaries()
+    {
       for (auto &node : contact_nodes)
         if (node.owned)
           {

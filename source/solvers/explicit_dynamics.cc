@@ -191,8 +191,7 @@ namespace grainczm
       if (steps > 0 && steps % parameters.time_step_update_interval == 0)
         update_time_step();
       // Forces at u_n; the history follows every step.
-      model.assemble(u, false);
-      model.commit();
+      model.assemble_and_commit(u);
       const double *force = model.right_hand_side().trilinos_vector()[0];
       const double *m     = mass.trilinos_vector()[0];
       double       *v     = velocity.trilinos_vector()[0];
@@ -298,8 +297,7 @@ namespace grainczm
               break;
           }
       // The state at the end: forces and history at the final u.
-      model.assemble(u, false);
-      model.commit();
+      model.assemble_and_commit(u);
       result.unbalanced_ratio = last_ratio;
       result.equilibrated     = last_ratio < parameters.unbalanced_tolerance;
       return result;

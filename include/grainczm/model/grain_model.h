@@ -224,6 +224,15 @@ namespace grainczm
       void
       commit();
 
+      /**
+       * assemble(u, false) followed by commit(), with each interface point
+       * committed as soon as it is evaluated: one pass over the points
+       * instead of two (the explicit step reads every point once per step,
+       * and the points are most of its memory traffic).
+       */
+      void
+      assemble_and_commit(const VectorType &u);
+
       /// Makes every process's copy of every interface point's committed
       /// state current (collective; before output of the interfaces).
       void
@@ -448,6 +457,11 @@ namespace grainczm
       /// grain_stiffness by node blocks, for the residual's K_grains u.
       NodeBlockStiffness<dim> grain_blocks;
       bool                    use_node_blocks = false;
+      /// Set by assemble_and_commit(): the interface loop commits each point.
+      bool commit_while_assembling = false;
+      /// The part of commit() that is not the interface points.
+      void
+      commit_boundaries();
       VectorType              rhs, internal_force, external_force;
       mutable VectorType      u_ghost;
       /// Interface and contact forces in the ghosted layout.
