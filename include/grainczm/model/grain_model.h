@@ -461,9 +461,9 @@ namespace grainczm
       bool commit_while_assembling = false;
       /// The part of commit() that is not the interface points.
       void
-      commit_boundaries();
-      VectorType              rhs, internal_force, external_force;
-      mutable VectorType      u_ghost;
+                         commit_boundaries();
+      VectorType         rhs, internal_force, external_force;
+      mutable VectorType u_ghost;
       /// Interface and contact forces in the ghosted layout.
       VectorType force_ghost;
       /// Path following: the dissipation gradient (and its ghosted
