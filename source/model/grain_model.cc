@@ -478,6 +478,7 @@ namespace grainczm
             node.ghost_x = lid(node.dof_x);
             node.ghost_y = lid(node.dof_y);
           }
+      list_owned_points();
     }
 
     template <int dim>
@@ -640,7 +641,18 @@ namespace grainczm
           sorted.push_back(points[2 * segment + 1]);
         }
       points.swap(sorted);
+      list_owned_points();
       use_node_blocks = grain_blocks.applicable();
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::list_owned_points()
+    {
+      owned_points.clear();
+      for (unsigned int i = 0; i < points.size(); ++i)
+        if (points[i].owned)
+          owned_points.push_back(i);
     }
 
     template <int dim>
@@ -836,20 +848,22 @@ namespace grainczm
       // The far side's entries of u and of the forces: fetched a few points
       // ahead, since the two grains of a pair are numbered apart and these
       // reads otherwise wait on memory (doc/performance.md).
+      // Only the points this process evaluates are visited: every process
+      // holds all of them, and touching the others costs memory traffic.
       constexpr std::size_t prefetch_distance = 8;
-      for (std::size_t index = 0; index < points.size(); ++index)
+      const std::size_t     n_owned           = owned_points.size();
+      for (std::size_t index = 0; index < n_owned; ++index)
         {
-          auto &point = points[index];
-          if (index + prefetch_distance < points.size())
+          auto &point = points[owned_points[index]];
+          if (index + prefetch_distance < n_owned)
             {
-              const auto &ahead = points[index + prefetch_distance];
+              const auto &ahead =
+                points[owned_points[index + prefetch_distance]];
               __builtin_prefetch(v_local + ahead.ghost_a[0][0]);
               __builtin_prefetch(f_local + ahead.ghost_a[0][0], 1);
               __builtin_prefetch(v_local + ahead.ghost_b[0][0]);
               __builtin_prefetch(f_local + ahead.ghost_b[0][0], 1);
             }
-          if (!point.owned)
-            continue;
           Tensor<1, dim> global_jump;
           for (unsigned int k = 0; k < point.n_pairs; ++k)
             for (unsigned int c = 0; c < dim; ++c)

@@ -457,6 +457,10 @@ namespace grainczm
       /// grain_stiffness by node blocks, for the residual's K_grains u.
       NodeBlockStiffness<dim> grain_blocks;
       bool                    use_node_blocks = false;
+      /// Indices of the points this process evaluates, in order.
+      std::vector<unsigned int> owned_points;
+      void
+      list_owned_points();
       /// Set by assemble_and_commit(): the interface loop commits each point.
       bool commit_while_assembling = false;
       /// The part of commit() that is not the interface points.
