@@ -199,6 +199,19 @@ add_test(NAME cli.suite_tiny_report
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_suite.sh output/test_suite_tiny
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.suite_tiny_report PROPERTIES FIXTURES_REQUIRED suite_tiny)
+# With grainczm's calibration of the interfaces the quick UCS peaks and
+# softens (doc/validation.md): the run stops at half the peak.
+add_test(NAME cli.ucs_recalibrated
+  COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_ucs_recalibrated.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.ucs_recalibrated PROPERTIES
+  FIXTURES_SETUP ucs_recalibrated PASS_REGULAR_EXPRESSION "Stopped post-peak")
+add_test(NAME cli.ucs_recalibrated_post_peak
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_post_peak.sh
+          output/test_ucs_recalibrated/statistics.csv
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.ucs_recalibrated_post_peak PROPERTIES
+  FIXTURES_REQUIRED ucs_recalibrated)
 grainczm_expect_error(suite_one_confinement "two or more confining stresses"
   suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_one_confinement.prm)
 grainczm_expect_error(suite_no_realization "Number of realizations = 0"
