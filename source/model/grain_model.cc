@@ -969,19 +969,7 @@ namespace grainczm
               system_matrix.add(local, point_matrix);
             }
           if (commit_while_assembling) // as commit() does, point by point
-            {
-              const double work =
-                point.weight * 0.5 *
-                ((point.committed_traction + point.trial_traction) *
-                 (point.trial_jump - point.committed_jump));
-              committed_interface_work += work;
-              point.work += work;
-              point.committed               = point.trial;
-              point.committed_jump          = point.trial_jump;
-              point.committed_traction      = point.trial_traction;
-              point.committed_stored_energy = point.trial_stored_energy;
-              point.dissipated += point.trial_dissipation;
-            }
+            commit_point(point);
         }
 
       if (with_tangent)
@@ -1152,23 +1140,27 @@ namespace grainczm
 
     template <int dim>
     void
+    GrainModel<dim>::commit_point(InterfacePoint<dim> &point)
+    {
+      const double work = point.weight * 0.5 *
+                          ((point.committed_traction + point.trial_traction) *
+                           (point.trial_jump - point.committed_jump));
+      committed_interface_work += work;
+      point.work += work;
+      point.committed               = point.trial;
+      point.committed_jump          = point.trial_jump;
+      point.committed_traction      = point.trial_traction;
+      point.committed_stored_energy = point.trial_stored_energy;
+      point.dissipated += point.trial_dissipation;
+    }
+
+    template <int dim>
+    void
     GrainModel<dim>::commit()
     {
       for (auto &point : points)
         if (point.owned)
-          {
-            const double work =
-              point.weight * 0.5 *
-              ((point.committed_traction + point.trial_traction) *
-               (point.trial_jump - point.committed_jump));
-            committed_interface_work += work;
-            point.work += work;
-            point.committed               = point.trial;
-            point.committed_jump          = point.trial_jump;
-            point.committed_traction      = point.trial_traction;
-            point.committed_stored_energy = point.trial_stored_energy;
-            point.dissipated += point.trial_dissipation;
-          }
+          commit_point(point);
       commit_boundaries();
     }
 

@@ -463,6 +463,9 @@ namespace grainczm
       list_owned_points();
       /// Set by assemble_and_commit(): the interface loop commits each point.
       bool commit_while_assembling = false;
+      /// Accepts one interface point's trial state and adds up its work.
+      void
+      commit_point(InterfacePoint<dim> &point);
       /// The part of commit() that is not the interface points.
       void
                          commit_boundaries();
