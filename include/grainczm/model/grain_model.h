@@ -454,23 +454,25 @@ namespace grainczm
       };
       std::vector<PrescribedWork> prescribed_work;
       MatrixType                  grain_stiffness, system_matrix;
-      /// grain_stiffness by node blocks, for the residual's K_grains u.
-      NodeBlockStiffness<dim> grain_blocks;
-      bool                    use_node_blocks = false;
       /// Indices of the points this process evaluates, in order.
       std::vector<unsigned int> owned_points;
-      void
-      list_owned_points();
       /// Set by assemble_and_commit(): the interface loop commits each point.
       bool commit_while_assembling = false;
+
+      void
+      list_owned_points();
       /// Accepts one interface point's trial state and adds up its work.
       void
       commit_point(InterfacePoint<dim> &point);
       /// The part of commit() that is not the interface points.
       void
-                         commit_boundaries();
-      VectorType         rhs, internal_force, external_force;
-      mutable VectorType u_ghost;
+      commit_boundaries();
+
+      /// grain_stiffness by node blocks, for the residual's K_grains u.
+      NodeBlockStiffness<dim> grain_blocks;
+      bool                    use_node_blocks = false;
+      VectorType              rhs, internal_force, external_force;
+      mutable VectorType      u_ghost;
       /// Interface and contact forces in the ghosted layout.
       VectorType force_ghost;
       /// Path following: the dissipation gradient (and its ghosted
