@@ -69,9 +69,9 @@ for case in "$@"; do
   name=${case%%=*}
   IFS=, read -r a_t a_c phi s a_k <<< "${case#*=}"
   csv=$root/$name/report/results.csv
-  [ -f "$csv" ] || { echo "$name | $a_t | $a_c | ${phi:-Table 3} | no results"; continue; }
+  [ -f "$csv" ] || { echo "$name | $a_t | $a_c | ${phi:-Table 3} | ${s:-1} | ${a_k:-1} | no results"; continue; }
   awk -F, -v n="$name" -v at="$a_t" -v ac="$a_c" -v phi="${phi:-Table 3}" -v s="${s:-1}" -v ak="${a_k:-1}" '
-    function peak(r) { return ($c["peak_found"] == 1 ? "" : "no peak, ") sprintf("%.1f", $c["largest_stress_Pa"] / 1e6) }
+    function peak() { return ($c["peak_found"] == 1 ? "" : "no peak, ") sprintf("%.1f", $c["largest_stress_Pa"] / 1e6) }
     NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
     $1 == "ucs" { ucs = peak(); E = sprintf("%.1f", $c["modulus_3d_Pa"] / 1e9);
                   ci = sprintf("%.1f", $c["crack_initiation_Pa"] / 1e6);
