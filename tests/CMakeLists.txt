@@ -187,6 +187,22 @@ add_test(NAME cli.brazilian_same_peak
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.brazilian_same_peak PROPERTIES
   FIXTURES_REQUIRED "brazilian_implicit;brazilian_explicit")
+# The same disc under IMPL-EX damage integration: to 50 % post-peak under
+# displacement control, the explicit solver's peak within 3 %.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/output/test_brazilian_impl_ex)
+add_test(NAME cli.brazilian_impl_ex_post_peak
+  COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_brazilian_small_impl_ex.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.brazilian_impl_ex_post_peak PROPERTIES
+  FIXTURES_SETUP brazilian_impl_ex
+  PASS_REGULAR_EXPRESSION "impl-ex step[^\n]*\n.*Stopped post-peak: the axial stress [0-9.]+ MPa is below 0.5 of the peak")
+add_test(NAME cli.brazilian_impl_ex_same_peak
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/compare_peaks.sh 0.03
+          output/test_brazilian_impl_ex/statistics.csv
+          output/test_brazilian_explicit/statistics.csv
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.brazilian_impl_ex_same_peak PROPERTIES
+  FIXTURES_REQUIRED "brazilian_impl_ex;brazilian_explicit")
 
 # Issue 7: the virtual laboratory. A miniature suite end to end, its report
 # checked against physical bounds; bad suite input with named messages.

@@ -231,6 +231,76 @@ TEST(PathFollowing, AutomaticSwitchTracesTheSnapBackAndDissipatesTheLawsWork)
   EXPECT_LT(std::abs(run.stress.back()), 1e-6 * f_t);
 }
 
+// IMPL-EX: displacement control with the damage held at its extrapolation
+// goes through the snap-back of the bar: the stress drops to zero at a
+// nearly fixed end, as a dynamic solver would see it (there is no
+// equilibrium on the law in between). Before the peak it is the closed
+// form; the peak overshoots f_t by the scheme's error, which shrinks with
+// the damage increment per step; the interface dissipates the law's work
+// to separation.
+TEST(PathFollowing, ImplExCrossesTheSnapBackAndDissipatesTheLawsWork)
+{
+  std::vector<double> overshoots;
+  for (const double target : {0.05, 0.025})
+    {
+      Solvers::PathFollowingParameters parameters;
+      parameters.constraint = Constraint::displacement;
+      parameters.damage_integration =
+        Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
+      parameters.target_damage_increment = target;
+      const BarRun run                   = pull_bar(parameters, 2e-5, 1000);
+      ASSERT_TRUE(run.finished) << "target " << target;
+
+      // The pre-peak steps (opening below u_p) against the closed form.
+      const Analytic closed = analytic();
+      BarRun         pre_peak;
+      unsigned int   peak = 0;
+      for (unsigned int i = 0; i < run.stress.size(); ++i)
+        {
+          if (run.stress[i] > run.stress[peak])
+            peak = i;
+          if (run.opening[i] <= closed.u_p)
+            {
+              pre_peak.stress.push_back(run.stress[i]);
+              pre_peak.opening.push_back(run.opening[i]);
+              pre_peak.end_displacement.push_back(run.end_displacement[i]);
+            }
+        }
+      ASSERT_GT(pre_peak.stress.size(), 5u);
+      const auto [stress_error, displacement_error] =
+        compare_with_closed_form(pre_peak);
+      EXPECT_LT(stress_error, 1e-6);
+      EXPECT_LT(displacement_error, 1e-6);
+
+      // The drop: from the peak to no stress, the end moves by less than
+      // 1 % of where the peak was.
+      unsigned int broken = peak;
+      while (broken < run.stress.size() && run.stress[broken] > 1e-6 * f_t)
+        ++broken;
+      ASSERT_LT(broken, run.stress.size());
+      const double drop_motion =
+        run.end_displacement[broken] - run.end_displacement[peak];
+      const double overshoot = run.stress[peak] / f_t - 1;
+      std::cout << "target damage increment " << target << ": "
+                << run.stress.size() << " steps; peak "
+                << run.stress[peak] / f_t
+                << " f_t; the stress falls to zero in " << broken - peak
+                << " steps while the end moves by " << drop_motion
+                << " m; dissipated " << run.dissipated << " J/m against the "
+                << "law's " << run.work_to_separation << std::endl;
+      overshoots.push_back(overshoot);
+      EXPECT_GT(overshoot, -1e-3);
+      EXPECT_LT(overshoot, 2 * target);
+      EXPECT_LT(drop_motion, 0.01 * run.end_displacement[peak]);
+      EXPECT_NEAR(run.dissipated,
+                  run.work_to_separation,
+                  0.01 * run.work_to_separation);
+      EXPECT_LT(std::abs(run.stress.back()), 1e-6 * f_t);
+    }
+  // Halving the damage increment per step shrinks the error of the peak.
+  EXPECT_LT(overshoots[1], 0.75 * overshoots[0]);
+}
+
 TEST(PathFollowing, CrisfieldArcLengthFollowsTheSameCurve)
 {
   Solvers::PathFollowingParameters parameters;
@@ -317,6 +387,15 @@ TEST(PathFollowing, BadParametersAreNamed)
                     "increment (J/m) = 2\n set Maximum dissipation increment "
                     "(J/m) = 1\nend\n")
               .find("Minimum dissipation"),
+            std::string::npos);
+  // IMPL-EX prescribes the damage of a step, so only displacement control.
+  EXPECT_NE(message("subsection Path following\n set Constraint = "
+                    "automatic\n set Damage integration = impl-ex\nend\n")
+              .find("Damage integration = impl-ex needs Constraint"),
+            std::string::npos);
+  EXPECT_NE(message("subsection Path following\n set Damage integration = "
+                    "impl-ex\n set Target damage increment = 0\nend\n")
+              .find("Target damage increment"),
             std::string::npos);
   // A misspelt constraint is refused by the pattern, with the choices.
   EXPECT_THROW(parse("subsection Path following\n set Constraint = arc\nend\n"),

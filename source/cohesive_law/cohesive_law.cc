@@ -199,7 +199,8 @@ namespace grainczm
                       History<dim>                  &updated,
                       double                        &damage,
                       Number                        &stored_energy,
-                      Number &frictional_dissipation) const
+                      Number                        &frictional_dissipation,
+                      const double                   held_damage) const
     {
       using std::exp;
       using std::sqrt;
@@ -228,9 +229,16 @@ namespace grainczm
       if (value(f_res) < 0)
         f_res = 0.;
       const Number s_p = f_sh * (euler / k_s); // eq. (10)
+      // IMPL-EX (see evaluate()): the damage the traction is computed with
+      // is held, not integrated.
+      const bool   held = held_damage >= 0.;
+      const double D_held =
+        held ? std::min(1., std::max(held_damage, committed.max_damage)) :
+               committed.max_damage;
+
       // Needed only past the shear peak or inside a damage surface.
       Number L_II = 1.;
-      if (value(slip) > value(s_p) || committed.max_damage > 0)
+      if (value(slip) > value(s_p) || D_held > 0)
         L_II = props.softening_length_rule == SofteningLengthRule::paper ?
                  Number(3. * G_II / f_sh) :
                  Number(G_II / (SofteningFunction::integral * (f_sh - f_res)));
@@ -266,7 +274,11 @@ namespace grainczm
       for (auto &t : tau_cohesive)
         t = 0.;
 
-      if (value(D_trial) >= committed.max_damage)
+      // On the damage surface or inside it. A held damage puts every point
+      // on its secant, except an intact one below its peak.
+      const bool on_surface = held ? D_held == 0. && value(D_trial) == 0. :
+                                     value(D_trial) >= committed.max_damage;
+      if (on_surface)
         {
           // On the damage surface (or intact): eqs. (2)-(5).
           D = D_trial;
@@ -283,13 +295,15 @@ namespace grainczm
       else
         {
           // Inside the surface: damage frozen, secant towards the origin.
-          D                    = committed.max_damage;
-          chi                  = SofteningFunction::chi(committed.max_damage);
+          // (A held damage may put the jump beyond its surface, beta < 1:
+          // the same secant, continued.)
+          D                    = D_held;
+          chi                  = SofteningFunction::chi(D_held);
           const bool reachable = value(u) > 0 || value(slip) > 0;
-          if (committed.max_damage < 1. && reachable)
+          if (D_held < 1. && reachable)
             {
-              const Number beta = radial_factor(
-                u, slip, u_p, L_I, s_p, L_II, committed.max_damage);
+              const Number beta =
+                radial_factor(u, slip, u_p, L_I, s_p, L_II, D_held);
               if (value(u) > 0)
                 sigma_cohesive = chi * normal_envelope(beta * u) / beta;
               const Number g = chi * shear_envelope_factor(beta * slip);
@@ -369,18 +383,24 @@ namespace grainczm
             traction[i] = tau_cohesive[i - 1];
         }
 
+      damage = value(D);
+      if (held) // the damage is updated by the implicit evaluation at commit
+        {
+          updated.on_damage_surface = false;
+          return;
+        }
       updated.on_damage_surface =
         value(D_trial) > 0 && value(D_trial) >= committed.max_damage;
       updated.max_damage     = std::max(committed.max_damage, value(D));
       updated.mode_I_peaked  = committed.mode_I_peaked || value(D_I) > 0;
       updated.mode_II_peaked = committed.mode_II_peaked || value(D_II) > 0;
-      damage                 = value(D);
     }
 
     template <int dim>
     Response<dim>
     Law<dim>::evaluate(const dealii::Tensor<1, dim> &jump,
-                       const History<dim>           &committed) const
+                       const History<dim>           &committed,
+                       const double                  held_damage) const
     {
       std::array<ADNumber<dim>, dim> jump_ad, traction_ad;
       for (unsigned int d = 0; d < dim; ++d)
@@ -394,7 +414,8 @@ namespace grainczm
               response.history,
               response.damage,
               stored,
-              friction);
+              friction,
+              held_damage);
       response.stored_energy          = stored.val();
       response.frictional_dissipation = friction.val();
       for (unsigned int i = 0; i < dim; ++i)
@@ -414,7 +435,8 @@ namespace grainczm
                        const History<dim>           &committed,
                        History<dim>                 &updated,
                        double                       *stored_energy,
-                       double *frictional_dissipation) const
+                       double                       *frictional_dissipation,
+                       const double                  held_damage) const
     {
       std::array<double, dim> jump_array, traction_array;
       for (unsigned int d = 0; d < dim; ++d)
@@ -427,7 +449,8 @@ namespace grainczm
               updated,
               damage,
               stored,
-              friction);
+              friction,
+              held_damage);
       if (stored_energy)
         *stored_energy = stored;
       if (frictional_dissipation)

@@ -457,7 +457,15 @@ namespace grainczm
               log << "Stopped at platen displacement " << displacement
                   << " m: no step converges even after " << run.max_cut_backs
                   << " cut-backs"
-                  << (path_parameters.constraint ==
+                  << (path_parameters.damage_integration ==
+                          Solvers::PathFollowingParameters::DamageIntegration::
+                            impl_ex ?
+                        " at the smallest IMPL-EX step (there is no static "
+                        "equilibrium near this state: past the peak, the "
+                        "cracks have most likely joined into a mechanism "
+                        "that slides on the residual friction; the explicit "
+                        "solver follows such a collapse dynamically)" :
+                      path_parameters.constraint ==
                           Solvers::PathFollowingParameters::Constraint::
                             displacement ?
                         " (a snap-back: Path following/Constraint = "
@@ -488,6 +496,11 @@ namespace grainczm
               Solvers::PathFollowingParameters::Constraint::displacement)
             log << "  [" << Solvers::to_string(result.constraint) << " "
                 << result.path_increment << "]";
+          if (path_parameters.damage_integration ==
+              Solvers::PathFollowingParameters::DamageIntegration::impl_ex)
+            log << "  [impl-ex step " << result.path_increment
+                << " m, largest damage increment "
+                << result.largest_damage_increment << "]";
           log << "\n";
           log.flush();
           if (run.output_every > 0 && step % run.output_every == 0)

@@ -96,6 +96,8 @@ namespace grainczm
                           results,
                           suite.explicit_solver ?
                             "damped central differences, staged loading" :
+                          suite.impl_ex ?
+                            "Newton, displacement control, IMPL-EX damage" :
                             "Newton with automatic path following");
         std::ofstream json(report / "results.json");
         Lab::write_results_json(json, results);

@@ -56,6 +56,15 @@ namespace grainczm
                         Patterns::Selection("explicit|implicit"),
                         "explicit (the seed's staged loading) or implicit "
                         "(automatic path following).");
+      prm.declare_entry(
+        "Implicit damage integration",
+        "impl-ex",
+        Patterns::Selection("impl-ex|implicit"),
+        "Solver = implicit: impl-ex (the damage of a step held at its "
+        "extrapolation, displacement control; reaches the compression "
+        "peaks) or implicit (the law itself, automatic path following; "
+        "traces the snap-backs of the disc but stops before the "
+        "compression peaks). doc/path_following.md.");
       prm.declare_entry("Resolution",
                         "quick",
                         Patterns::Selection("quick|full"),
@@ -117,6 +126,7 @@ namespace grainczm
              prm.get("Confining stresses (MPa)")))
         confining_stresses.push_back(std::stod(s) * MPa);
       explicit_solver    = prm.get("Solver") == "explicit";
+      impl_ex            = prm.get("Implicit damage integration") == "impl-ex";
       full_resolution    = prm.get("Resolution") == "full";
       n_realizations     = prm.get_integer("Number of realizations");
       size_factor        = prm.get_double("Size factor");
@@ -203,14 +213,22 @@ namespace grainczm
         << "  set Confining stress (MPa) = " << test.confining_stress / MPa
         << "\nend\n\nsubsection Explicit\n  set Platen velocity (m/s) = "
         << (disc ? 0.01 : 0.02) << "\nend\n\n"
-        << "subsection Path following\n  set Constraint = automatic\nend\n\n"
+        << "subsection Path following\n"
+        << (suite.impl_ex ? "  set Constraint         = displacement\n"
+                            "  set Damage integration = impl-ex\n" :
+                            "  set Constraint = automatic\n")
+        << "end\n\n"
         << "subsection Run\n"
         << "  set Mesh file                       =\n"
         << "  set Solver                          = "
         << (suite.explicit_solver ? "explicit" : "implicit") << "\n"
         << "  set Final platen displacement (mm)  = " << final_mm << "\n"
-        << "  set Number of steps                 = " << suite.n_steps << "\n"
-        << "  set Maximum steps                   = " << 10 * suite.n_steps
+        << "  set Number of steps                 = " << suite.n_steps
+        << "\n"
+        // IMPL-EX shortens its steps while cracks run (down to Path
+        // following/Minimum step fraction), so it takes more of them.
+        << "  set Maximum steps                   = "
+        << (suite.impl_ex && !suite.explicit_solver ? 40 : 10) * suite.n_steps
         << "\n"
         << "  set Stop at fraction of peak stress = 0.5\n"
         << "  set Snapshot every (steps)          = "

@@ -870,67 +870,29 @@ namespace grainczm
               global_jump[c] += point.shape[k] * (v_local[point.ghost_b[k][c]] -
                                                   v_local[point.ghost_a[k][c]]);
           const Tensor<1, dim> jump = point.rotation * global_jump;
+          // IMPL-EX: the damage held at its extrapolation.
+          const double held_damage =
+            damage_extrapolation_ratio < 0 ?
+              -1. :
+              point.committed.max_damage +
+                damage_extrapolation_ratio *
+                  damage_increments[owned_points[index]];
           // The tangent only when it is assembled: traction() is several
           // times cheaper than evaluate() (line-search residuals).
           CohesiveLaw::Response<dim> response;
           if (with_tangent)
-            response = laws[point.law].evaluate(jump, point.committed);
+            response =
+              laws[point.law].evaluate(jump, point.committed, held_damage);
           else
             response.traction =
               laws[point.law].traction(jump,
                                        point.committed,
                                        response.history,
                                        &response.stored_energy,
-                                       &response.frictional_dissipation);
-          point.trial               = response.history;
-          point.trial_jump          = jump;
-          point.trial_traction      = response.traction;
-          point.trial_stored_energy = response.stored_energy;
-          // Dissipation since the committed state (see
-          // trial_dissipation_increment()) and the energy release of path
-          // following with its gradient in the local frame (see
-          // trial_energy_release()).
-          const bool trial_damaged = response.history.max_damage > 0;
-          // (On the damage surface: at the committed state itself too, so
-          // that the constraint's gradient is there at a step's start.)
-          const bool     growing = response.history.on_damage_surface;
-          Tensor<1, dim> release_gradient;
-          point.trial_dissipation = 0.;
-          double release          = 0.;
-          if (trial_damaged && !growing)
-            {
-              // Damage stays: the cohesive part unloads or reloads along its
-              // secant and the closure is elastic; only friction slips.
-              point.trial_dissipation =
-                point.weight * response.frictional_dissipation;
-              release = point.trial_dissipation;
-              if (with_tangent)
-                release_gradient = response.frictional_dissipation_gradient;
-            }
-          else
-            {
-              // Work minus the change of secant energy.
-              const Tensor<1, dim> step = jump - point.committed_jump;
-              const double         work =
-                point.weight * 0.5 *
-                ((point.committed_traction + response.traction) * step);
-              release = work + point.weight * (point.committed_stored_energy -
-                                               response.stored_energy);
-              // Dissipated: as released, except that a point softening for
-              // the first time had all its work recoverable until now.
-              if (growing)
-                point.trial_dissipation =
-                  point.committed.max_damage > 0 ?
-                    release :
-                    work + point.work - point.weight * response.stored_energy;
-              if (with_tangent)
-                release_gradient =
-                  0.5 * (point.committed_traction + response.traction) +
-                  0.5 * transpose(response.tangent) * step -
-                  response.stored_energy_gradient;
-            }
-          trial_release_local += release;
-          trial_dissipation_local += point.trial_dissipation;
+                                       &response.frictional_dissipation,
+                                       held_damage);
+          const Tensor<1, dim> release_gradient =
+            book_trial_state(point, jump, response, with_tangent);
           const Tensor<1, dim> release_force =
             point.weight * transpose(point.rotation) * release_gradient;
           const Tensor<1, dim> force =
@@ -1142,11 +1104,8 @@ namespace grainczm
     void
     GrainModel<dim>::commit_point(InterfacePoint<dim> &point)
     {
-      const double work = point.weight * 0.5 *
-                          ((point.committed_traction + point.trial_traction) *
-                           (point.trial_jump - point.committed_jump));
-      committed_interface_work += work;
-      point.work += work;
+      committed_interface_work += point.trial_work;
+      point.work += point.trial_work;
       point.committed               = point.trial;
       point.committed_jump          = point.trial_jump;
       point.committed_traction      = point.trial_traction;
@@ -1155,9 +1114,140 @@ namespace grainczm
     }
 
     template <int dim>
+    Tensor<1, dim>
+    GrainModel<dim>::book_trial_state(
+      InterfacePoint<dim>              &point,
+      const Tensor<1, dim>             &jump,
+      const CohesiveLaw::Response<dim> &response,
+      const bool                        with_tangent,
+      const double                     *path_work)
+    {
+      point.trial               = response.history;
+      point.trial_jump          = jump;
+      point.trial_traction      = response.traction;
+      point.trial_stored_energy = response.stored_energy;
+      const Tensor<1, dim> step = jump - point.committed_jump;
+      point.trial_work =
+        path_work ? *path_work :
+                    point.weight * 0.5 *
+                      ((point.committed_traction + response.traction) * step);
+      const double work = point.trial_work;
+      // Dissipation since the committed state (see
+      // trial_dissipation_increment()) and the energy release of path
+      // following with its gradient in the local frame (see
+      // trial_energy_release()).
+      const bool trial_damaged = response.history.max_damage > 0;
+      // (On the damage surface: at the committed state itself too, so
+      // that the constraint's gradient is there at a step's start.)
+      const bool     growing = response.history.on_damage_surface;
+      Tensor<1, dim> release_gradient;
+      point.trial_dissipation = 0.;
+      double release          = 0.;
+      if (trial_damaged && !growing)
+        {
+          // Damage stays: the cohesive part unloads or reloads along its
+          // secant and the closure is elastic; only friction slips.
+          point.trial_dissipation =
+            point.weight * response.frictional_dissipation;
+          release = point.trial_dissipation;
+          if (with_tangent)
+            release_gradient = response.frictional_dissipation_gradient;
+        }
+      else
+        {
+          // Work minus the change of secant energy.
+          release = work + point.weight * (point.committed_stored_energy -
+                                           response.stored_energy);
+          // Dissipated: as released, except that a point softening for
+          // the first time had all its work recoverable until now.
+          if (growing)
+            point.trial_dissipation =
+              point.committed.max_damage > 0 ?
+                release :
+                work + point.work - point.weight * response.stored_energy;
+          if (with_tangent)
+            release_gradient =
+              0.5 * (point.committed_traction + response.traction) +
+              0.5 * transpose(response.tangent) * step -
+              response.stored_energy_gradient;
+        }
+      trial_release_local += release;
+      trial_dissipation_local += point.trial_dissipation;
+      return release_gradient;
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::extrapolate_damage(const double ratio)
+    {
+      Assert(!use_node_blocks,
+             ExcMessage("IMPL-EX keeps the mesh order of the points."));
+      damage_extrapolation_ratio = ratio;
+      if (ratio >= 0)
+        damage_increments.resize(points.size(), 0.);
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::update_damage_implicitly()
+    {
+      trial_dissipation_local = 0.;
+      trial_release_local     = 0.;
+      damage_increments.resize(points.size(), 0.);
+      double largest = 0.;
+      // Enough for the trapezoid to integrate chi over a whole softening
+      // branch crossed in one step to a fraction of a percent.
+      constexpr unsigned int n_sub_steps = 32;
+      for (const unsigned int index : owned_points)
+        {
+          auto                      &point = points[index];
+          const auto                &law   = laws[point.law];
+          CohesiveLaw::Response<dim> response;
+          response.traction = law.traction(point.trial_jump,
+                                           point.committed,
+                                           response.history,
+                                           &response.stored_energy,
+                                           &response.frictional_dissipation);
+          const double increment =
+            response.history.max_damage - point.committed.max_damage;
+          largest = std::max(largest, increment);
+          if (increment == 0.)
+            {
+              book_trial_state(point, point.trial_jump, response, false);
+              continue;
+            }
+          // The work along the straight path, in sub-steps that carry the
+          // history, as the law would see the jump move.
+          const Tensor<1, dim> from = point.committed_jump,
+                               step = (point.trial_jump - from) / n_sub_steps;
+          CohesiveLaw::History<dim> history  = point.committed;
+          Tensor<1, dim>            traction = point.committed_traction;
+          double                    work     = 0.;
+          for (unsigned int k = 1; k <= n_sub_steps; ++k)
+            {
+              CohesiveLaw::History<dim> next;
+              double                    stored, friction;
+              const Tensor<1, dim> at = from + static_cast<double>(k) * step;
+              const Tensor<1, dim> t =
+                law.traction(at, history, next, &stored, &friction);
+              work += 0.5 * (traction + t) * step;
+              traction = t;
+              history  = next;
+            }
+          work *= point.weight;
+          book_trial_state(point, point.trial_jump, response, false, &work);
+        }
+      return Utilities::MPI::max(largest, communicator);
+    }
+
+    template <int dim>
     void
     GrainModel<dim>::commit()
     {
+      if (damage_extrapolation_ratio >= 0) // IMPL-EX: the next extrapolation
+        for (const unsigned int index : owned_points)
+          damage_increments[index] =
+            points[index].trial.max_damage - points[index].committed.max_damage;
       for (auto &point : points)
         if (point.owned)
           commit_point(point);

@@ -77,6 +77,31 @@ namespace grainczm
                         Patterns::Double(0),
                         "Converged when the constraint is met to this "
                         "fraction of its increment [-].");
+      prm.declare_entry(
+        "Damage integration",
+        "implicit",
+        Patterns::Selection("implicit|impl-ex"),
+        "implicit: the interface law as it is, in every Newton iteration. "
+        "impl-ex (Oliver, Huespe & Cante 2008): in a step the damage of "
+        "each interface point is held at its extrapolation from the last "
+        "step, and updated by the law once the step has converged; Newton "
+        "then meets no softening and converges where the implicit law "
+        "does not (compression), at the price of an error of the order "
+        "of the step, controlled through Target damage increment. Needs "
+        "Constraint = displacement; it crosses a snap-back as a drop of "
+        "the force at a nearly fixed platen.");
+      prm.declare_entry("Target damage increment",
+                        "0.05",
+                        Patterns::Double(0),
+                        "impl-ex: the largest damage increment a step should "
+                        "give an interface point; the platen step shrinks "
+                        "after steps that exceed it and grows, at most "
+                        "doubling, after steps below it [-].");
+      prm.declare_entry("Minimum step fraction",
+                        "1e-3",
+                        Patterns::Double(0),
+                        "impl-ex: the smallest platen step, as a fraction of "
+                        "the nominal one (Run/Number of steps) [-].");
       prm.leave_subsection();
     }
 
@@ -95,12 +120,32 @@ namespace grainczm
         prm.get_double("Minimum dissipation increment (J/m)");
       maximum_dissipation =
         prm.get_double("Maximum dissipation increment (J/m)");
-      arc_length           = prm.get_double("Arc length (mm)") * 1e-3;
-      optimal_iterations   = prm.get_integer("Optimal iterations");
-      maximum_jump         = prm.get_double("Maximum jump");
-      constraint_tolerance = prm.get_double("Constraint tolerance");
-      maximum_load_drop    = prm.get_double("Maximum load drop");
+      arc_length              = prm.get_double("Arc length (mm)") * 1e-3;
+      optimal_iterations      = prm.get_integer("Optimal iterations");
+      maximum_jump            = prm.get_double("Maximum jump");
+      constraint_tolerance    = prm.get_double("Constraint tolerance");
+      maximum_load_drop       = prm.get_double("Maximum load drop");
+      damage_integration      = prm.get("Damage integration") == "impl-ex" ?
+                                  DamageIntegration::impl_ex :
+                                  DamageIntegration::implicit;
+      target_damage_increment = prm.get_double("Target damage increment");
+      minimum_step_fraction   = prm.get_double("Minimum step fraction");
       prm.leave_subsection();
+      if (damage_integration == DamageIntegration::impl_ex)
+        {
+          if (constraint != Constraint::displacement)
+            throw InputError(
+              "Path following/Damage integration = impl-ex needs Constraint "
+              "= displacement (the damage of an IMPL-EX step does not depend "
+              "on its displacement, so a dissipation or arc-length "
+              "constraint has nothing to act on).");
+          if (!(target_damage_increment > 0 && target_damage_increment <= 1))
+            throw InputError("Path following/Target damage increment must "
+                             "lie in (0, 1].");
+          if (!(minimum_step_fraction > 0 && minimum_step_fraction <= 1))
+            throw InputError("Path following/Minimum step fraction must lie "
+                             "in (0, 1].");
+        }
       if (!(constraint_tolerance > 0 && constraint_tolerance < 1))
         throw InputError(
           "Path following/Constraint tolerance must lie in (0, 1).");
@@ -192,6 +237,17 @@ namespace grainczm
       else if (n_accepted == 0)
         model.homogeneous_compression(increment, trial);
       model.set_platen_shortening(lambda + increment);
+      const bool impl_ex = parameters.damage_integration ==
+                           PathFollowingParameters::DamageIntegration::impl_ex;
+      step.largest_damage_increment = 0.;
+      if (impl_ex)
+        // The damage grows as in the last step, scaled to this one's size
+        // (at most doubled: the last step may have been a short one in
+        // which a crack ran).
+        model.extrapolate_damage(
+          last_load_increment != 0. ?
+            std::min(2., std::abs(increment / last_load_increment)) :
+            0.);
       const NewtonResult result = newton.solve_step(model, trial, timer);
       step.iterations           = result.iterations;
       step.linear_iterations += result.linear_iterations;
@@ -207,7 +263,32 @@ namespace grainczm
         }
       // Newton may converge on the far side of a snap-back (the broken
       // branch at the same platen position): a continuous path cannot
-      // lose that much force in one small step.
+      // lose that much force in one small step. (Under IMPL-EX the damage
+      // of a step is given, so the force drops only where the cracks grew
+      // in the steps before: that is the path.)
+      if (impl_ex)
+        {
+          // The law's own damage at the converged jumps. A step in which it
+          // outran the target by far was too long for the extrapolation;
+          // at the smallest step the cracks run at a fixed platen (a
+          // snap-back), which the step then follows.
+          step.largest_damage_increment = model.update_damage_implicitly();
+          const bool shortest =
+            std::abs(increment) <= parameters.minimum_step_fraction *
+                                     std::abs(displacement_increment) *
+                                     (1 + 1e-12);
+          if (!shortest && step.largest_damage_increment >
+                             2 * parameters.target_damage_increment)
+            {
+              std::ostringstream reason;
+              reason << "IMPL-EX: the damage grows by "
+                     << step.largest_damage_increment
+                     << " in the step, more than twice Target damage "
+                        "increment";
+              return reason.str();
+            }
+          return "";
+        }
       const double peak =
         std::max(std::abs(peak_reaction), std::abs(model.top_reaction()));
       const double drop =
@@ -357,7 +438,21 @@ namespace grainczm
                                const Model::VectorType &trial,
                                PathStep                &step)
     {
-      step.converged      = true;
+      step.converged = true;
+      if (parameters.damage_integration ==
+          PathFollowingParameters::DamageIntegration::impl_ex)
+        {
+          // The next platen step from how far the damage moved in this one
+          // (the error control of IMPL-EX).
+          const double largest = step.largest_damage_increment;
+          const double factor =
+            largest > 0 ? parameters.target_damage_increment / largest : 2.;
+          step_fraction =
+            std::clamp(std::abs(step.path_increment / displacement_increment) *
+                         std::min(2., factor),
+                       parameters.minimum_step_fraction,
+                       1.);
+        }
       step.dissipation    = model.trial_dissipation_increment();
       step.energy_release = model.trial_energy_release();
       step.load_increment = model.platen_shortening() - lambda;
@@ -391,7 +486,7 @@ namespace grainczm
           bool             jump = false;
           if (mode == Constraint::displacement)
             {
-              double increment = displacement_increment;
+              double increment = displacement_increment * step_fraction;
               for (unsigned int cut = 0; cut <= max_cut_backs; ++cut)
                 {
                   trial = u;
@@ -420,6 +515,25 @@ namespace grainczm
                         }
                       step.notes = notes.str();
                       return step;
+                    }
+                  if (failure.rfind("IMPL-EX", 0) == 0)
+                    {
+                      // Shorter by what the damage asks, and the shortest
+                      // step for the last try (which it then passes).
+                      const double shortest = parameters.minimum_step_fraction *
+                                              std::abs(displacement_increment);
+                      double next =
+                        std::abs(increment) *
+                        std::clamp(parameters.target_damage_increment /
+                                     step.largest_damage_increment,
+                                   0.1,
+                                   0.5);
+                      if (cut + 1 >= max_cut_backs || next < shortest)
+                        next = shortest;
+                      notes << failure << " of " << increment << " m; " << next
+                            << " m instead\n";
+                      increment = std::copysign(next, increment);
+                      continue;
                     }
                   notes << "displacement control: " << failure << " for a "
                         << increment << " m step; halving it\n";

@@ -97,20 +97,35 @@ namespace grainczm
     public:
       explicit Law(const InterfaceProperties &properties);
 
-      /// Traction, tangent and updated history (implicit solvers).
+      /**
+       * Traction, tangent and updated history (implicit solvers).
+       *
+       * With @p held_damage >= 0 the damage is not integrated but held at
+       * max(held_damage, committed damage), the IMPL-EX scheme (Oliver,
+       * Huespe & Cante 2008; doc/path_following.md): the traction is the
+       * secant of that damage along the ray through the jump (the law's
+       * unloading branch, continued beyond the damage surface), except on
+       * an intact point below its peak, which keeps the pre-peak envelope.
+       * The traction then no longer softens with the jump, so Newton meets
+       * no loading/unloading switch. The history returned keeps the
+       * committed damage (only the frictional slip moves): the solver
+       * re-evaluates the converged jump without @p held_damage to update it.
+       */
       Response<dim>
       evaluate(const dealii::Tensor<1, dim> &jump,
-               const History<dim>           &committed) const;
+               const History<dim>           &committed,
+               const double                  held_damage = -1.) const;
 
       /// Traction and updated history only (explicit solver, cheaper);
       /// the stored energy and the frictional dissipation (see Response)
-      /// where pointers are given.
+      /// where pointers are given; @p held_damage as for evaluate().
       dealii::Tensor<1, dim>
       traction(const dealii::Tensor<1, dim> &jump,
                const History<dim>           &committed,
                History<dim>                 &updated,
-               double                       *stored_energy = nullptr,
-               double *frictional_dissipation              = nullptr) const;
+               double                       *stored_energy          = nullptr,
+               double                       *frictional_dissipation = nullptr,
+               const double                  held_damage = -1.) const;
 
       const InterfaceProperties &
       properties() const;
@@ -124,7 +139,8 @@ namespace grainczm
               History<dim>                  &updated,
               double                        &damage,
               Number                        &stored_energy,
-              Number                        &frictional_dissipation) const;
+              Number                        &frictional_dissipation,
+              const double                   held_damage) const;
 
       template <typename Number>
       Number

@@ -24,7 +24,11 @@ namespace grainczm
      */
     struct SuiteParameters
     {
-      bool                explicit_solver = true;
+      bool explicit_solver = true;
+      /// Implicit solver: IMPL-EX damage integration under displacement
+      /// control (default), or the law itself under automatic path
+      /// following (doc/path_following.md).
+      bool                impl_ex         = true;
       bool                full_resolution = false;
       std::vector<double> confining_stresses; ///< [Pa]
       bool                ucs = true, biaxial = true, brazilian = true;

@@ -107,7 +107,9 @@ namespace grainczm
       CohesiveLaw::History<dim> committed, trial;
       dealii::Tensor<1, dim>    committed_jump, trial_jump;
       dealii::Tensor<1, dim>    committed_traction, trial_traction;
-      double                    work = 0.; ///< done on it so far [J/m]
+      double work = 0.; ///< done on it so far (committed) [J/m]
+      /// Done on it from the committed to the trial state [J/m].
+      double trial_work = 0.;
       /// Recoverable energy per area of a damaged point (Response) [J/m^2].
       double committed_stored_energy = 0., trial_stored_energy = 0.;
       /// Energy dissipated on it so far (committed) and in the trial step
@@ -223,6 +225,31 @@ namespace grainczm
       /// Accepts the step: trial histories become committed, energies add up.
       void
       commit();
+
+      /**
+       * IMPL-EX (doc/path_following.md): from now on assemble() holds each
+       * interface point's damage at its committed value plus @p ratio times
+       * the increment of its last committed step (at most 1), instead of
+       * integrating it; @p ratio is the next step's size over the last
+       * one's. A negative ratio goes back to the implicit law. Only for the
+       * mesh order (not after order_for_explicit_steps()).
+       */
+      void
+      extrapolate_damage(const double ratio);
+
+      /**
+       * The implicit half of IMPL-EX, after a converged assembly and
+       * before commit(): re-evaluates every point at its converged jump
+       * with the law itself, so that the trial damage, traction, energies
+       * and dissipation are the law's. A point whose damage grows has its
+       * work integrated along the straight path from its committed jump in
+       * sub-steps, since a step may cross much of the softening at once.
+       * Returns the largest damage increment of any point (collective).
+       * commit() then records each point's increment for the next
+       * extrapolation.
+       */
+      double
+      update_damage_implicitly();
 
       /**
        * assemble(u, false) followed by commit(), with each interface point
@@ -467,6 +494,24 @@ namespace grainczm
       /// The part of commit() that is not the interface points.
       void
       commit_boundaries();
+      /**
+       * Books a point's trial state from the law's @p response at @p jump:
+       * its trial fields, its trial work (the trapezoid between the
+       * committed and the trial traction, or @p path_work if given), its
+       * trial dissipation and energy release (added to the local sums);
+       * returns the energy release's gradient in the local frame (with the
+       * tangent only).
+       */
+      dealii::Tensor<1, dim>
+      book_trial_state(InterfacePoint<dim>              &point,
+                       const dealii::Tensor<1, dim>     &jump,
+                       const CohesiveLaw::Response<dim> &response,
+                       const bool                        with_tangent,
+                       const double                     *path_work = nullptr);
+      /// IMPL-EX: the ratio of extrapolate_damage() (negative: off), and the
+      /// damage increment of each point's last committed step (mesh order).
+      double              damage_extrapolation_ratio = -1.;
+      std::vector<double> damage_increments;
 
       /// grain_stiffness by node blocks, for the residual's K_grains u.
       NodeBlockStiffness<dim> grain_blocks;

@@ -51,6 +51,22 @@ namespace grainczm
       double maximum_load_drop = 0.1;
       /// Converged when |dissipation - Delta tau| < this x Delta tau.
       double constraint_tolerance = 1e-6;
+      /// How the interface damage is integrated in a step: implicitly (the
+      /// law itself), or IMPL-EX: held at its extrapolation from the last
+      /// step, then updated implicitly once the step has converged
+      /// (doc/path_following.md). IMPL-EX needs displacement control.
+      enum class DamageIntegration
+      {
+        implicit,
+        impl_ex
+      } damage_integration = DamageIntegration::implicit;
+      /// IMPL-EX: the largest damage increment a step should give a point;
+      /// the platen step shrinks after steps that exceed it and grows
+      /// (at most doubling) after those that stay below [-].
+      double target_damage_increment = 0.05;
+      /// IMPL-EX: the smallest platen step, as a fraction of the nominal
+      /// one [-].
+      double minimum_step_fraction = 1e-3;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -79,6 +95,8 @@ namespace grainczm
       double       energy_release    = 0.;
       unsigned int iterations        = 0; ///< Newton, of the accepted try
       unsigned int linear_iterations = 0;
+      /// IMPL-EX: the largest damage increment of any point in the step.
+      double largest_damage_increment = 0.;
       /// Switches and cut-backs, one line each, for the log.
       std::string notes;
     };
@@ -162,9 +180,11 @@ namespace grainczm
       Model::VectorType last_increment;
       double            last_load_increment = 0.;
       Constraint        last_constraint     = Constraint::displacement;
-      double            committed_reaction  = 0.;
-      double            peak_reaction       = 0.;
-      unsigned int      n_accepted          = 0;
+      /// IMPL-EX: the platen step as a fraction of the nominal one.
+      double       step_fraction      = 1.;
+      double       committed_reaction = 0.;
+      double       peak_reaction      = 0.;
+      unsigned int n_accepted         = 0;
     };
   } // namespace Solvers
 } // namespace grainczm
