@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 
 using namespace grainczm;
 using namespace grainczm::Lab;
@@ -64,6 +66,52 @@ TEST(Lab, LineFitIsExactOnALine)
   EXPECT_LT(line.rms_residual, 1e-6 * 3e8);
   EXPECT_THROW(fit_line({1.}, {2.}), InputError);
   EXPECT_THROW(fit_line({1., 1.}, {2., 3.}), InputError);
+  // Weights: a point of weight 0 does not count.
+  const auto weighted =
+    fit_line({1., 2., 3., 2.}, {1., 2., 3., 50.}, {1., 1., 1., 0.});
+  EXPECT_NEAR(weighted.slope, 1., 1e-12);
+  EXPECT_NEAR(weighted.intercept, 0., 1e-12);
+}
+
+// Rows taken while cracks ran at a fixed platen (a drop and the recovery,
+// many rows at one strain) do not bend the tangent: each row weighs the
+// strain interval it stands for.
+TEST(Lab, TangentIgnoresRowsCrowdedAtOneStrain)
+{
+  const double E = 64e9, nu = 1. / 3;
+  LoadingCurve curve = synthetic_curve(E, nu, 130 * MPa, 175 * MPa);
+  LoadingCurve crowded;
+  for (unsigned int i = 0; i < curve.size(); ++i)
+    {
+      const auto add = [&](const double stress, const double lateral) {
+        crowded.axial_strain.push_back(curve.axial_strain[i]);
+        crowded.axial_stress.push_back(stress);
+        crowded.lateral_strain.push_back(lateral);
+        crowded.tensile_cracks.push_back(curve.tensile_cracks[i]);
+        crowded.shear_cracks.push_back(0);
+      };
+      add(curve.axial_stress[i], curve.lateral_strain[i]);
+      // Near the low end of the 40-60 % window: 40 rows falling by 5 %.
+      if (i == 160)
+        for (unsigned int k = 1; k <= 40; ++k)
+          add(curve.axial_stress[i] * (1 - 0.05 * k / 40),
+              curve.lateral_strain[i] * (1 + 0.2 * k / 40));
+    }
+  const auto unweighted = [&]() {
+    std::vector<double> x, y;
+    for (unsigned int i = 0; i < crowded.size(); ++i)
+      if (std::abs(crowded.axial_stress[i] - 100 * MPa) <= 20 * MPa)
+        {
+          x.push_back(crowded.axial_strain[i]);
+          y.push_back(crowded.axial_stress[i]);
+        }
+    return fit_line(x, y).slope;
+  }();
+  const auto apparent = tangent_constants(crowded, 200 * MPa);
+  EXPECT_NEAR(apparent.modulus, E, 0.02 * E);
+  EXPECT_NEAR(apparent.poisson, nu, 0.02 * nu);
+  // (The plain fit is far off: what the weights are for.)
+  EXPECT_LT(unweighted, 0.8 * E);
 }
 
 TEST(Lab, PeakOnlyWhenTheCurveFalls)
@@ -188,4 +236,57 @@ TEST(Lab, ReadsTheStatisticsTableOfARun)
               2 / M_PI * 14e6,
               1e-6);
   EXPECT_THROW(Lab::read_curve(path + ".missing", false), InputError);
+}
+
+// The strength envelope over the tests that peak, when one does not: the
+// fit of the others, and the report says what was left out.
+TEST(Lab, MohrCoulombFitOverTheTestsThatPeak)
+{
+  using Kind = TestSpecification::Kind;
+  const auto test =
+    [](const Kind kind, const double s3, const bool peak, const double stress) {
+      TestResult r;
+      r.test.kind             = kind;
+      r.test.confining_stress = s3 * MPa;
+      r.test.name             = "t" + std::to_string(static_cast<int>(s3));
+      r.peak_found            = peak;
+      r.peak_stress           = stress * MPa;
+      r.largest_stress        = stress * MPa;
+      r.three_d               = {60e9, 0.25};
+      return r;
+    };
+  const std::vector<TestResult> results = {test(Kind::ucs, 0, true, 200),
+                                           test(Kind::biaxial, 5, false, 321),
+                                           test(Kind::biaxial, 10, true, 300),
+                                           test(Kind::biaxial, 15, true, 350),
+                                           test(Kind::brazilian, 0, true, 12)};
+  SuiteParameters               suite;
+  suite.n_realizations = 1;
+  std::ostringstream report;
+  write_report(report, suite, results, "synthetic");
+  const MohrCoulomb expected =
+    fit_mohr_coulomb({0, 10 * MPa, 15 * MPa},
+                     {200 * MPa, 300 * MPa, 350 * MPa});
+  const std::string  text = report.str();
+  std::ostringstream cohesion;
+  cohesion << "c = " << std::setprecision(4) << expected.cohesion / MPa;
+  EXPECT_NE(text.find("Mohr–Coulomb fit of peak σ₁ against σ₃: " +
+                      cohesion.str()),
+            std::string::npos)
+    << text;
+  EXPECT_NE(text.find("over the 3 compression tests with a peak; 1 without "
+                      "one (up to 321 MPa) left out"),
+            std::string::npos)
+    << text;
+
+  // Peaks at one confinement only: no fit, and why.
+  const std::vector<TestResult> one = {test(Kind::ucs, 0, true, 200),
+                                       test(Kind::biaxial, 5, false, 321)};
+  std::ostringstream            no_fit;
+  write_report(no_fit, suite, one, "synthetic");
+  EXPECT_NE(no_fit.str().find("No Mohr–Coulomb fit: peaks at fewer than two "
+                              "confinements (no peak in 1 compression "
+                              "test(s), up to 321 MPa)"),
+            std::string::npos)
+    << no_fit.str();
 }

@@ -38,9 +38,13 @@ namespace grainczm
     }
 
     Line
-    fit_line(const std::vector<double> &x, const std::vector<double> &y)
+    fit_line(const std::vector<double> &x,
+             const std::vector<double> &y,
+             const std::vector<double> &weights)
     {
       const unsigned int n = x.size();
+      if (!weights.empty() && weights.size() != n)
+        throw InputError("A weighted line fit needs one weight per point.");
       if (n < 2 || y.size() != n)
         throw InputError("A line fit needs at least two points (got " +
                          std::to_string(n) + ").");
@@ -56,11 +60,16 @@ namespace grainczm
       double x_scale = 0;
       for (unsigned int i = 0; i < n; ++i)
         x_scale = std::max(x_scale, std::abs(x[i] - x_mean));
+      // Weighted least squares: rows scaled by the square roots of the
+      // weights.
+      Eigen::VectorXd root_weight = Eigen::VectorXd::Ones(n);
+      for (unsigned int i = 0; i < weights.size(); ++i)
+        root_weight(i) = std::sqrt(weights[i]);
       for (unsigned int i = 0; i < n; ++i)
         {
-          a(i, 0) = (x[i] - x_mean) / x_scale;
-          a(i, 1) = 1.;
-          b(i)    = y[i];
+          a(i, 0) = root_weight(i) * (x[i] - x_mean) / x_scale;
+          a(i, 1) = root_weight(i);
+          b(i)    = root_weight(i) * y[i];
         }
       const Eigen::Vector2d c = a.colPivHouseholderQr().solve(b);
       Line                  line;
@@ -68,7 +77,7 @@ namespace grainczm
       line.intercept = c(1) - line.slope * x_mean;
       line.n_points  = n;
       line.rms_residual =
-        std::sqrt((a * c - b).squaredNorm() / static_cast<double>(n));
+        std::sqrt((a * c - b).squaredNorm() / root_weight.squaredNorm());
       return line;
     }
 
@@ -100,14 +109,27 @@ namespace grainczm
       unsigned int end = 0;
       while (end < curve.size() && curve.axial_stress[end] < reference)
         ++end;
-      std::vector<double> strain, stress, lateral;
+      // Each row weighs the axial strain interval it stands for, half way
+      // to its neighbours, as if the curve were sampled evenly in strain
+      // (a lab's servo at a constant strain rate): rows the solver took
+      // while cracks ran at a nearly fixed platen (IMPL-EX, staged loading)
+      // would otherwise outweigh the rest of the window.
+      std::vector<double> strain, stress, lateral, weight;
       for (unsigned int i = 0; i < end; ++i)
         if (std::abs(curve.axial_stress[i] - target) <= half_window * reference)
           {
             strain.push_back(curve.axial_strain[i]);
             stress.push_back(curve.axial_stress[i]);
             lateral.push_back(curve.lateral_strain[i]);
+            const double before = curve.axial_strain[i > 0 ? i - 1 : i];
+            const double after =
+              curve.axial_strain[i + 1 < curve.size() ? i + 1 : i];
+            weight.push_back(std::max(0., 0.5 * (after - before)));
           }
+      if (std::all_of(weight.begin(), weight.end(), [](const double w) {
+            return w == 0.;
+          }))
+        weight.assign(weight.size(), 1.);
       if (strain.size() < 2)
         {
           // Coarse curve: the two rows around the target.
@@ -117,8 +139,10 @@ namespace grainczm
           strain  = {curve.axial_strain[i - 1], curve.axial_strain[i]};
           stress  = {curve.axial_stress[i - 1], curve.axial_stress[i]};
           lateral = {curve.lateral_strain[i - 1], curve.lateral_strain[i]};
+          weight  = {1., 1.};
         }
-      return {fit_line(strain, stress).slope, fit_line(strain, lateral).slope};
+      return {fit_line(strain, stress, weight).slope,
+              fit_line(strain, lateral, weight).slope};
     }
 
     ElasticConstants

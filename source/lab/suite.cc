@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <set>
 #include <sstream>
 
 namespace grainczm
@@ -498,18 +499,38 @@ namespace grainczm
           value(ucs, no_ucs),
           value(ci, ucs_run ? "no tensile cracks" : "not run"),
           value(cd, ucs_run ? "no volumetric reversal" : "not run")};
-        if (envelope_complete && s3.size() >= 2)
+        // The fit needs peaks at two confinements at least. Tests without a
+        // peak are left out and said so: they were stronger than their
+        // largest stress, so the fit over the others is biased low there.
+        const std::set<double> confinements(s3.begin(), s3.end());
+        const unsigned int     n_missing =
+          std::count_if(results.begin(), results.end(), [](const auto &r) {
+            return r.test.kind != TestSpecification::Kind::brazilian &&
+                   !r.peak_found;
+          });
+        if (confinements.size() >= 2)
           {
             envelope = fit_mohr_coulomb(s3, s1);
+            if (!envelope_complete)
+              envelope_note = "over the " + std::to_string(s3.size()) +
+                              " compression tests with a peak; " +
+                              std::to_string(n_missing) +
+                              " without one (up to " + mpa(envelope_largest) +
+                              " MPa) left out";
             values.push_back(
-              {Statistic{envelope->friction_angle * 180 / M_PI, 0, 1}, ""});
-            values.push_back({Statistic{envelope->cohesion / MPa, 0, 1}, ""});
+              {Statistic{envelope->friction_angle * 180 / M_PI, 0, 1},
+               envelope_note});
+            values.push_back(
+              {Statistic{envelope->cohesion / MPa, 0, 1}, envelope_note});
           }
         else
           {
             envelope_note = envelope_complete ?
-                              "fewer than two peaks" :
-                              "a compression test has no peak (up to " +
+                              "fewer than two confinements with a peak" :
+                              "peaks at fewer than two confinements (no "
+                              "peak in " +
+                                std::to_string(n_missing) +
+                                " compression test(s), up to " +
                                 mpa(envelope_largest) + " MPa)";
             values.push_back({std::nullopt, envelope_note});
             values.push_back({std::nullopt, envelope_note});
@@ -563,6 +584,8 @@ namespace grainczm
           const auto &v = *values[i].value;
           out << number(v.mean)
               << (v.n > 1 ? " ± " + number(v.deviation, 2) : std::string())
+              << (values[i].note.empty() ? std::string() :
+                                           " (" + values[i].note + ")")
               << " | " << number(100 * (v.mean - ref.lab) / ref.lab, 3)
               << " % | "
               << (ref.lab_deviation > 0 ?
@@ -613,7 +636,10 @@ namespace grainczm
             << mpa(envelope->cohesion)
             << " MPa, φ = " << number(envelope->friction_angle * 180 / M_PI)
             << "°, rms "
-            << "residual " << mpa(envelope->rms_residual) << " MPa.\n";
+            << "residual " << mpa(envelope->rms_residual) << " MPa"
+            << (envelope_note.empty() ? std::string() :
+                                        " (" + envelope_note + ")")
+            << ".\n";
       else
         out << "No Mohr–Coulomb fit: " << envelope_note << ".\n";
       out << "\n## Cracks at the end of each test\n\nCracked (softening or "
@@ -700,7 +726,8 @@ namespace grainczm
           if (values[i].value)
             out << number(values[i].value->mean, 9)
                 << ", \"grainczm_deviation\": "
-                << number(values[i].value->deviation, 9) << ", \"note\": \"\"";
+                << number(values[i].value->deviation, 9) << ", \"note\": \""
+                << values[i].note << "\"";
           else
             out << "null, \"grainczm_deviation\": null, \"note\": \""
                 << values[i].note << "\"";

@@ -875,8 +875,9 @@ namespace grainczm
             damage_extrapolation_ratio < 0 ?
               -1. :
               point.committed.max_damage +
-                damage_extrapolation_ratio *
-                  damage_increments[owned_points[index]];
+                std::min(damage_extrapolation_ratio *
+                           damage_increments[owned_points[index]],
+                         largest_extrapolated_growth);
           // The tangent only when it is assembled: traction() is several
           // times cheaper than evaluate() (line-search residuals).
           CohesiveLaw::Response<dim> response;
@@ -1178,8 +1179,10 @@ namespace grainczm
 
     template <int dim>
     void
-    GrainModel<dim>::extrapolate_damage(const double ratio)
+    GrainModel<dim>::extrapolate_damage(const double ratio,
+                                        const double largest_growth)
     {
+      largest_extrapolated_growth = largest_growth;
       Assert(!use_node_blocks,
              ExcMessage("IMPL-EX keeps the mesh order of the points."));
       damage_extrapolation_ratio = ratio;

@@ -243,11 +243,15 @@ namespace grainczm
       if (impl_ex)
         // The damage grows as in the last step, scaled to this one's size
         // (at most doubled: the last step may have been a short one in
-        // which a crack ran).
+        // which a crack ran), and by at most twice the target: while a
+        // crack runs at the smallest step, a point's last increment may be
+        // most of its softening, and extrapolating all of it would break
+        // many points at once, further than Newton can follow.
         model.extrapolate_damage(
           last_load_increment != 0. ?
             std::min(2., std::abs(increment / last_load_increment)) :
-            0.);
+            0.,
+          2 * parameters.target_damage_increment);
       const NewtonResult result = newton.solve_step(model, trial, timer);
       step.iterations           = result.iterations;
       step.linear_iterations += result.linear_iterations;
@@ -282,9 +286,9 @@ namespace grainczm
             {
               std::ostringstream reason;
               reason << "IMPL-EX: the damage grows by "
-                     << step.largest_damage_increment
-                     << " in the step, more than twice Target damage "
-                        "increment";
+                     << step.largest_damage_increment << " in a "
+                     << std::abs(increment)
+                     << " m step, more than twice Target damage increment";
               return reason.str();
             }
           return "";
@@ -530,8 +534,7 @@ namespace grainczm
                                    0.5);
                       if (cut + 1 >= max_cut_backs || next < shortest)
                         next = shortest;
-                      notes << failure << " of " << increment << " m; " << next
-                            << " m instead\n";
+                      notes << failure << "; " << next << " m instead\n";
                       increment = std::copysign(next, increment);
                       continue;
                     }

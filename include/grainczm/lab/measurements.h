@@ -55,10 +55,12 @@ namespace grainczm
       unsigned int n_points;
     };
 
-    /// Least-squares line (Eigen); InputError with fewer than two points or
-    /// all x equal.
+    /// Least-squares line (Eigen), weighted by @p weights if given (else
+    /// all 1); InputError with fewer than two points or all x equal.
     Line
-    fit_line(const std::vector<double> &x, const std::vector<double> &y);
+    fit_line(const std::vector<double> &x,
+             const std::vector<double> &y,
+             const std::vector<double> &weights = {});
 
     struct Peak
     {
