@@ -875,9 +875,8 @@ namespace grainczm
             damage_extrapolation_ratio < 0 ?
               -1. :
               point.committed.max_damage +
-                std::min(damage_extrapolation_ratio *
-                           damage_increments[owned_points[index]],
-                         largest_extrapolated_growth);
+                damage_extrapolation_ratio *
+                  damage_increments[owned_points[index]];
           // The tangent only when it is assembled: traction() is several
           // times cheaper than evaluate() (line-search residuals).
           CohesiveLaw::Response<dim> response;
@@ -1179,10 +1178,8 @@ namespace grainczm
 
     template <int dim>
     void
-    GrainModel<dim>::extrapolate_damage(const double ratio,
-                                        const double largest_growth)
+    GrainModel<dim>::extrapolate_damage(const double ratio)
     {
-      largest_extrapolated_growth = largest_growth;
       Assert(!use_node_blocks,
              ExcMessage("IMPL-EX keeps the mesh order of the points."));
       damage_extrapolation_ratio = ratio;

@@ -243,15 +243,13 @@ namespace grainczm
       if (impl_ex)
         // The damage grows as in the last step, scaled to this one's size
         // (at most doubled: the last step may have been a short one in
-        // which a crack ran), and by at most twice the target: while a
-        // crack runs at the smallest step, a point's last increment may be
-        // most of its softening, and extrapolating all of it would break
-        // many points at once, further than Newton can follow.
+        // which a crack ran). (Capping the extrapolated growth at twice the
+        // target was tried: the recalibrated UCS then stops 2.6 % below
+        // its peak instead of 8 %, doc/path_following.md.)
         model.extrapolate_damage(
           last_load_increment != 0. ?
             std::min(2., std::abs(increment / last_load_increment)) :
-            0.,
-          2 * parameters.target_damage_increment);
+            0.);
       const NewtonResult result = newton.solve_step(model, trial, timer);
       step.iterations           = result.iterations;
       step.linear_iterations += result.linear_iterations;

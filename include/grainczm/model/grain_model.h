@@ -229,14 +229,13 @@ namespace grainczm
       /**
        * IMPL-EX (doc/path_following.md): from now on assemble() holds each
        * interface point's damage at its committed value plus @p ratio times
-       * the increment of its last committed step, that extrapolated growth
-       * at most @p largest_growth (and the damage at most 1), instead of
+       * the increment of its last committed step (at most 1), instead of
        * integrating it; @p ratio is the next step's size over the last
        * one's. A negative ratio goes back to the implicit law. Only for the
        * mesh order (not after order_for_explicit_steps()).
        */
       void
-      extrapolate_damage(const double ratio, const double largest_growth);
+      extrapolate_damage(const double ratio);
 
       /**
        * The implicit half of IMPL-EX, after a converged assembly and
@@ -511,8 +510,7 @@ namespace grainczm
                        const double                     *path_work = nullptr);
       /// IMPL-EX: the ratio of extrapolate_damage() (negative: off), and the
       /// damage increment of each point's last committed step (mesh order).
-      double              damage_extrapolation_ratio  = -1.;
-      double              largest_extrapolated_growth = 1.;
+      double              damage_extrapolation_ratio = -1.;
       std::vector<double> damage_increments;
 
       /// grain_stiffness by node blocks, for the residual's K_grains u.
