@@ -47,6 +47,13 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   END { printf "  %d steps (%d under dissipation control), %d Newton iterations, peak P/D %.4g MPa\n", n, d, it, p / 1e6 }' \
   output/test_brazilian_implicit/statistics.csv
 grep "^Done" output/test_brazilian_implicit/log.txt
+echo "the same disc, implicit with IMPL-EX damage integration (target damage increment 0.01), to 50 % post-peak"
+./build/grainczm run tests/cli/run_brazilian_small_impl_ex.prm > /dev/null
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  { n++; it += $c["newton_iterations"]; if ($3 > p) p = $3 }
+  END { printf "  %d steps, %d Newton iterations, peak P/D %.4g MPa\n", n, it, p / 1e6 }' \
+  output/test_brazilian_impl_ex/statistics.csv
+grep "^Done" output/test_brazilian_impl_ex/log.txt
 echo "the same disc, explicit, to just past the peak"
 ./build/grainczm run tests/cli/run_brazilian_small_explicit.prm | grep -E "^Explicit|^Done"
 awk -F, 'NR > 1 { if ($3 > p) p = $3 } END { printf "  peak P/D %.4g MPa\n", p / 1e6 }' \

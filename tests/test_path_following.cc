@@ -247,8 +247,8 @@ TEST(PathFollowing, ImplExCrossesTheSnapBackAndDissipatesTheLawsWork)
       parameters.constraint = Constraint::displacement;
       parameters.damage_integration =
         Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
-      parameters.target_damage_increment = target;
-      const BarRun run                   = pull_bar(parameters, 2e-5, 1000);
+      parameters.target_step_error = target;
+      const BarRun run             = pull_bar(parameters, 2e-5, 1000);
       ASSERT_TRUE(run.finished) << "target " << target;
 
       // The pre-peak steps (opening below u_p) against the closed form.
@@ -394,8 +394,8 @@ TEST(PathFollowing, BadParametersAreNamed)
               .find("Damage integration = impl-ex needs Constraint"),
             std::string::npos);
   EXPECT_NE(message("subsection Path following\n set Damage integration = "
-                    "impl-ex\n set Target damage increment = 0\nend\n")
-              .find("Target damage increment"),
+                    "impl-ex\n set Target step error = 0\nend\n")
+              .find("Target step error"),
             std::string::npos);
   // A misspelt constraint is refused by the pattern, with the choices.
   EXPECT_THROW(parse("subsection Path following\n set Constraint = arc\nend\n"),

@@ -498,9 +498,8 @@ namespace grainczm
                 << result.path_increment << "]";
           if (path_parameters.damage_integration ==
               Solvers::PathFollowingParameters::DamageIntegration::impl_ex)
-            log << "  [impl-ex step " << result.path_increment
-                << " m, largest damage increment "
-                << result.largest_damage_increment << "]";
+            log << "  [impl-ex step " << result.path_increment << " m, error "
+                << result.step_error << "]";
           log << "\n";
           log.flush();
           if (run.output_every > 0 && step % run.output_every == 0)

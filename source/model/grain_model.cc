@@ -1210,7 +1210,14 @@ namespace grainczm
                                            &response.frictional_dissipation);
           const double increment =
             response.history.max_damage - point.committed.max_damage;
-          largest = std::max(largest, increment);
+          // (point.trial_traction is still the held one of the assembly.)
+          const double traction_error =
+            (point.trial_traction - response.traction).norm() /
+            law.properties().tensile_strength;
+          // (Zero where the held and the implicit state agree: below the
+          // peak, and where the damage neither grew nor was held above
+          // its committed value.)
+          largest = std::max({largest, increment, traction_error});
           if (increment == 0.)
             {
               book_trial_state(point, point.trial_jump, response, false);

@@ -87,16 +87,20 @@ namespace grainczm
         "step, and updated by the law once the step has converged; Newton "
         "then meets no softening and converges where the implicit law "
         "does not (compression), at the price of an error of the order "
-        "of the step, controlled through Target damage increment. Needs "
+        "of the step, controlled through Target step error. Needs "
         "Constraint = displacement; it crosses a snap-back as a drop of "
         "the force at a nearly fixed platen.");
-      prm.declare_entry("Target damage increment",
+      prm.declare_entry("Target step error",
                         "0.05",
                         Patterns::Double(0),
-                        "impl-ex: the largest damage increment a step should "
-                        "give an interface point; the platen step shrinks "
-                        "after steps that exceed it and grows, at most "
-                        "doubling, after steps below it [-].");
+                        "impl-ex: the error a step may make at an interface "
+                        "point whose damage grows: the larger of its damage "
+                        "increment and of the difference between its held "
+                        "and its implicit traction over its tensile "
+                        "strength. The platen step shrinks after steps that "
+                        "exceed it and grows, at most doubling, after steps "
+                        "below it; a step with twice the error is redone "
+                        "shorter [-].");
       prm.declare_entry("Minimum step fraction",
                         "1e-3",
                         Patterns::Double(0),
@@ -120,16 +124,16 @@ namespace grainczm
         prm.get_double("Minimum dissipation increment (J/m)");
       maximum_dissipation =
         prm.get_double("Maximum dissipation increment (J/m)");
-      arc_length              = prm.get_double("Arc length (mm)") * 1e-3;
-      optimal_iterations      = prm.get_integer("Optimal iterations");
-      maximum_jump            = prm.get_double("Maximum jump");
-      constraint_tolerance    = prm.get_double("Constraint tolerance");
-      maximum_load_drop       = prm.get_double("Maximum load drop");
-      damage_integration      = prm.get("Damage integration") == "impl-ex" ?
-                                  DamageIntegration::impl_ex :
-                                  DamageIntegration::implicit;
-      target_damage_increment = prm.get_double("Target damage increment");
-      minimum_step_fraction   = prm.get_double("Minimum step fraction");
+      arc_length            = prm.get_double("Arc length (mm)") * 1e-3;
+      optimal_iterations    = prm.get_integer("Optimal iterations");
+      maximum_jump          = prm.get_double("Maximum jump");
+      constraint_tolerance  = prm.get_double("Constraint tolerance");
+      maximum_load_drop     = prm.get_double("Maximum load drop");
+      damage_integration    = prm.get("Damage integration") == "impl-ex" ?
+                                DamageIntegration::impl_ex :
+                                DamageIntegration::implicit;
+      target_step_error     = prm.get_double("Target step error");
+      minimum_step_fraction = prm.get_double("Minimum step fraction");
       prm.leave_subsection();
       if (damage_integration == DamageIntegration::impl_ex)
         {
@@ -139,8 +143,8 @@ namespace grainczm
               "= displacement (the damage of an IMPL-EX step does not depend "
               "on its displacement, so a dissipation or arc-length "
               "constraint has nothing to act on).");
-          if (!(target_damage_increment > 0 && target_damage_increment <= 1))
-            throw InputError("Path following/Target damage increment must "
+          if (!(target_step_error > 0 && target_step_error <= 1))
+            throw InputError("Path following/Target step error must "
                              "lie in (0, 1].");
           if (!(minimum_step_fraction > 0 && minimum_step_fraction <= 1))
             throw InputError("Path following/Minimum step fraction must lie "
@@ -239,7 +243,7 @@ namespace grainczm
       model.set_platen_shortening(lambda + increment);
       const bool impl_ex = parameters.damage_integration ==
                            PathFollowingParameters::DamageIntegration::impl_ex;
-      step.largest_damage_increment = 0.;
+      step.step_error = 0.;
       if (impl_ex)
         // The damage grows as in the last step, scaled to this one's size
         // (at most doubled: the last step may have been a short one in
@@ -274,19 +278,18 @@ namespace grainczm
           // outran the target by far was too long for the extrapolation;
           // at the smallest step the cracks run at a fixed platen (a
           // snap-back), which the step then follows.
-          step.largest_damage_increment = model.update_damage_implicitly();
+          step.step_error = model.update_damage_implicitly();
           const bool shortest =
             std::abs(increment) <= parameters.minimum_step_fraction *
                                      std::abs(displacement_increment) *
                                      (1 + 1e-12);
-          if (!shortest && step.largest_damage_increment >
-                             2 * parameters.target_damage_increment)
+          if (!shortest && step.step_error > 2 * parameters.target_step_error)
             {
               std::ostringstream reason;
-              reason << "IMPL-EX: the damage grows by "
-                     << step.largest_damage_increment << " in a "
-                     << std::abs(increment)
-                     << " m step, more than twice Target damage increment";
+              reason << "IMPL-EX: a " << std::abs(increment)
+                     << " m step errs by " << step.step_error
+                     << " (damage increment or traction over f_t), more "
+                        "than twice Target step error";
               return reason.str();
             }
           return "";
@@ -446,9 +449,9 @@ namespace grainczm
         {
           // The next platen step from how far the damage moved in this one
           // (the error control of IMPL-EX).
-          const double largest = step.largest_damage_increment;
+          const double largest = step.step_error;
           const double factor =
-            largest > 0 ? parameters.target_damage_increment / largest : 2.;
+            largest > 0 ? parameters.target_step_error / largest : 2.;
           step_fraction =
             std::clamp(std::abs(step.path_increment / displacement_increment) *
                          std::min(2., factor),
@@ -524,12 +527,11 @@ namespace grainczm
                       // step for the last try (which it then passes).
                       const double shortest = parameters.minimum_step_fraction *
                                               std::abs(displacement_increment);
-                      double next =
-                        std::abs(increment) *
-                        std::clamp(parameters.target_damage_increment /
-                                     step.largest_damage_increment,
-                                   0.1,
-                                   0.5);
+                      double next = std::abs(increment) *
+                                    std::clamp(parameters.target_step_error /
+                                                 step.step_error,
+                                               0.1,
+                                               0.5);
                       if (cut + 1 >= max_cut_backs || next < shortest)
                         next = shortest;
                       notes << failure << "; " << next << " m instead\n";

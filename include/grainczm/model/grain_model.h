@@ -244,7 +244,11 @@ namespace grainczm
        * and dissipation are the law's. A point whose damage grows has its
        * work integrated along the straight path from its committed jump in
        * sub-steps, since a step may cross much of the softening at once.
-       * Returns the largest damage increment of any point (collective).
+       * Returns the step's IMPL-EX error (collective): over the points,
+       * the largest of their damage increments and of
+       * |held - implicit traction| / tensile strength (an intact point
+       * held past its peak overshoots its strength without much damage
+       * when its softening is long).
        * commit() then records each point's increment for the next
        * extrapolation.
        */

@@ -60,10 +60,11 @@ namespace grainczm
         implicit,
         impl_ex
       } damage_integration = DamageIntegration::implicit;
-      /// IMPL-EX: the largest damage increment a step should give a point;
-      /// the platen step shrinks after steps that exceed it and grows
-      /// (at most doubling) after those that stay below [-].
-      double target_damage_increment = 0.05;
+      /// IMPL-EX: the error a step may make at a point whose damage grows,
+      /// max(damage increment, |held - implicit traction| / f_t); the
+      /// platen step shrinks after steps that exceed it and grows (at most
+      /// doubling) after those that stay below [-].
+      double target_step_error = 0.05;
       /// IMPL-EX: the smallest platen step, as a fraction of the nominal
       /// one [-].
       double minimum_step_fraction = 1e-3;
@@ -95,8 +96,8 @@ namespace grainczm
       double       energy_release    = 0.;
       unsigned int iterations        = 0; ///< Newton, of the accepted try
       unsigned int linear_iterations = 0;
-      /// IMPL-EX: the largest damage increment of any point in the step.
-      double largest_damage_increment = 0.;
+      /// IMPL-EX: the step's error (GrainModel::update_damage_implicitly()).
+      double step_error = 0.;
       /// Switches and cut-backs, one line each, for the log.
       std::string notes;
     };
