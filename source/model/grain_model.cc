@@ -1211,9 +1211,23 @@ namespace grainczm
           const double increment =
             response.history.max_damage - point.committed.max_damage;
           // (point.trial_traction is still the held one of the assembly.)
+          // Normal part over f_t, shear part over the shear strength at
+          // the current normal stress: under compression the shear
+          // traction is many times f_t.
+          const auto  &properties  = law.properties();
+          const double compression = std::max(0., -response.traction[0]);
+          const double shear_strength =
+            std::max(properties.tensile_strength,
+                     properties.cohesion +
+                       compression * std::tan(properties.friction_angle));
+          const Tensor<1, dim> difference =
+            point.trial_traction - response.traction;
+          double shear_difference = 0.;
+          for (unsigned int c = 1; c < dim; ++c)
+            shear_difference += difference[c] * difference[c];
           const double traction_error =
-            (point.trial_traction - response.traction).norm() /
-            law.properties().tensile_strength;
+            std::max(std::abs(difference[0]) / properties.tensile_strength,
+                     std::sqrt(shear_difference) / shear_strength);
           // (Zero where the held and the implicit state agree: below the
           // peak, and where the damage neither grew nor was held above
           // its committed value.)

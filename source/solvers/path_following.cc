@@ -96,8 +96,9 @@ namespace grainczm
                         "impl-ex: the error a step may make at an interface "
                         "point whose damage grows: the larger of its damage "
                         "increment and of the difference between its held "
-                        "and its implicit traction over its tensile "
-                        "strength. The platen step shrinks after steps that "
+                        "and its implicit traction (normal part over f_t, "
+                        "shear part over the shear strength at its normal "
+                        "stress). The platen step shrinks after steps that "
                         "exceed it and grows, at most doubling, after steps "
                         "below it; a step with twice the error is redone "
                         "shorter [-].");
@@ -288,7 +289,7 @@ namespace grainczm
               std::ostringstream reason;
               reason << "IMPL-EX: a " << std::abs(increment)
                      << " m step errs by " << step.step_error
-                     << " (damage increment or traction over f_t), more "
+                     << " (damage increment or traction over strength), more "
                         "than twice Target step error";
               return reason.str();
             }

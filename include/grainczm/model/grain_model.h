@@ -245,8 +245,9 @@ namespace grainczm
        * work integrated along the straight path from its committed jump in
        * sub-steps, since a step may cross much of the softening at once.
        * Returns the step's IMPL-EX error (collective): over the points,
-       * the largest of their damage increments and of
-       * |held - implicit traction| / tensile strength (an intact point
+       * the largest of their damage increments and of the difference of
+       * held and implicit traction (normal part over f_t, shear part over
+       * the shear strength at the current normal stress) (an intact point
        * held past its peak overshoots its strength without much damage
        * when its softening is long).
        * commit() then records each point's increment for the next

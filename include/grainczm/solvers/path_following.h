@@ -61,7 +61,7 @@ namespace grainczm
         impl_ex
       } damage_integration = DamageIntegration::implicit;
       /// IMPL-EX: the error a step may make at a point whose damage grows,
-      /// max(damage increment, |held - implicit traction| / f_t); the
+      /// max(damage increment, |held - implicit traction| / strength); the
       /// platen step shrinks after steps that exceed it and grows (at most
       /// doubling) after those that stay below [-].
       double target_step_error = 0.05;
