@@ -281,9 +281,8 @@ TEST(PathFollowing, ImplExCrossesTheSnapBackAndDissipatesTheLawsWork)
       const double drop_motion =
         run.end_displacement[broken] - run.end_displacement[peak];
       const double overshoot = run.stress[peak] / f_t - 1;
-      std::cout << "target damage increment " << target << ": "
-                << run.stress.size() << " steps; peak "
-                << run.stress[peak] / f_t
+      std::cout << "Target step error " << target << ": " << run.stress.size()
+                << " steps; peak " << run.stress[peak] / f_t
                 << " f_t; the stress falls to zero in " << broken - peak
                 << " steps while the end moves by " << drop_motion
                 << " m; dissipated " << run.dissipated << " J/m against the "

@@ -448,7 +448,7 @@ namespace grainczm
       if (parameters.damage_integration ==
           PathFollowingParameters::DamageIntegration::impl_ex)
         {
-          // The next platen step from how far the damage moved in this one
+          // The next platen step from this step's error
           // (the error control of IMPL-EX).
           const double largest = step.step_error;
           const double factor =
@@ -524,7 +524,7 @@ namespace grainczm
                     }
                   if (failure.rfind("IMPL-EX", 0) == 0)
                     {
-                      // Shorter by what the damage asks, and the shortest
+                      // Shorter by what the error asks, and the shortest
                       // step for the last try (which it then passes).
                       const double shortest = parameters.minimum_step_fraction *
                                               std::abs(displacement_increment);
