@@ -1193,8 +1193,7 @@ namespace grainczm
     {
       trial_dissipation_local = 0.;
       trial_release_local     = 0.;
-      damage_increments.resize(points.size(), 0.);
-      double largest = 0.;
+      double largest          = 0.;
       // Enough for the trapezoid to integrate chi over a whole softening
       // branch crossed in one step to a fraction of a percent.
       constexpr unsigned int n_sub_steps = 32;
