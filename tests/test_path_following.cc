@@ -40,7 +40,12 @@ namespace
       step_release, path_increment;
     std::vector<Constraint> constraint;
     double                  dissipated = 0., work_to_separation = 0.;
-    bool                    finished = false;
+    /// What relaxation steps' dashpots dissipated, how many steps relaxed,
+    /// and the work the platens did [J/m].
+    double            relaxation_dissipation = 0., external_work = 0.;
+    unsigned int      relaxation_steps = 0;
+    std::vector<bool> relaxing;
+    bool              finished = false;
   };
 
   BarRun
@@ -77,13 +82,18 @@ namespace
         run.step_release.push_back(result.energy_release);
         run.path_increment.push_back(result.path_increment);
         run.constraint.push_back(result.constraint);
+        run.relaxation_dissipation += result.relaxation_dissipation;
+        run.relaxing.push_back(result.relaxation_factor > 0);
+        if (result.relaxation_factor > 0)
+          ++run.relaxation_steps;
         if (-result.load_factor >= total_pull)
           {
             run.finished = true;
             break;
           }
       }
-    run.dissipated = bar.model->dissipated_energy();
+    run.dissipated    = bar.model->dissipated_energy();
+    run.external_work = bar.model->external_work();
     return run;
   }
 
@@ -248,6 +258,8 @@ TEST(PathFollowing, ImplExCrossesTheSnapBackAndDissipatesTheLawsWork)
       parameters.damage_integration =
         Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
       parameters.target_step_error = target;
+      // Without relaxation: the shortest steps carry the drop.
+      parameters.relaxation_factor = 0.;
       const BarRun run             = pull_bar(parameters, 2e-5, 1000);
       ASSERT_TRUE(run.finished) << "target " << target;
 
@@ -298,6 +310,83 @@ TEST(PathFollowing, ImplExCrossesTheSnapBackAndDissipatesTheLawsWork)
     }
   // Halving the damage increment per step shrinks the error of the peak.
   EXPECT_LT(overshoots[1], 0.75 * overshoots[0]);
+}
+
+// Relaxation: where even the shortest IMPL-EX step errs by too much (the
+// crack runs at a fixed end), dashpot steps carry the bar over its
+// snap-back. The law's work is dissipated as before; the dashpots take the
+// elastic energy the snap-back releases beyond the softening work (what
+// the explicit solver's damping would take), and the platen work balances
+// the two.
+TEST(PathFollowing, RelaxationCarriesTheBarOverItsSnapBackInEnergyBalance)
+{
+  Solvers::PathFollowingParameters parameters;
+  parameters.constraint = Constraint::displacement;
+  parameters.damage_integration =
+    Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
+  std::vector<double> balance_errors;
+  for (const double target : {0.05, 0.0125})
+    {
+      parameters.target_step_error = target;
+      const BarRun run             = pull_bar(parameters, 2e-5, 3000);
+      ASSERT_TRUE(run.finished) << "target " << target;
+      unsigned int peak = 0, first_relaxing = 0, last_relaxing = 0;
+      for (unsigned int i = 0; i < run.stress.size(); ++i)
+        {
+          if (run.stress[i] > run.stress[peak])
+            peak = i;
+          if (run.relaxing[i])
+            {
+              if (first_relaxing == 0)
+                first_relaxing = i;
+              last_relaxing = i;
+            }
+        }
+      ASSERT_GT(first_relaxing, peak);
+      // What the bar holds at its peak sigma_p: sigma_p^2 / (2 E') in its
+      // volume 2a x a and the pre-peak's work in the crack. Of it, and of
+      // what the platen adds while the bar relaxes (at most sigma_p a
+      // times the platen's motion then), the law takes its work to
+      // separation and the dashpots the rest.
+      const double sigma_p  = run.stress[peak];
+      const double held     = a * (sigma_p * sigma_p * 2 * a / (2 * E_plane) +
+                               euler_e2_minus_2e() * f_t * f_t / k_n);
+      const double released = held - run.work_to_separation;
+      const double added    = sigma_p * a *
+                           (run.end_displacement[last_relaxing] -
+                            run.end_displacement[first_relaxing - 1]);
+      const double balance_error =
+        (run.external_work - run.dissipated - run.relaxation_dissipation) /
+        run.external_work;
+      std::cout << "Target step error " << target << ": " << run.stress.size()
+                << " steps, " << run.relaxation_steps << " relaxing; peak "
+                << sigma_p / f_t << " f_t; platen work " << run.external_work
+                << " J/m = interfaces " << run.dissipated << " (law's "
+                << run.work_to_separation << ") + dashpots "
+                << run.relaxation_dissipation << " (released at the peak "
+                << released << ", platen work while relaxing " << added
+                << "), error " << balance_error << std::endl;
+      ASSERT_GT(released, 0.) << "the bar must be longer than its "
+                                 "snap-back length";
+      EXPECT_LT(sigma_p / f_t - 1, 2 * target);
+      EXPECT_LT(std::abs(run.stress.back()), 1e-6 * f_t);
+      EXPECT_NEAR(run.dissipated,
+                  run.work_to_separation,
+                  0.01 * run.work_to_separation);
+      // (IMPL-EX's overshoot at the peak holds a little more, in
+      // proportion to the target.)
+      EXPECT_GT(run.relaxation_dissipation, (1 - 2 * target) * released);
+      EXPECT_LT(run.relaxation_dissipation,
+                (1 + 2 * target) * (released + added));
+      // The platen work is what the grains' equilibrium with the held
+      // tractions took; the interfaces book the law's work: IMPL-EX's
+      // error, of the order of the target.
+      EXPECT_LT(std::abs(balance_error), 1.5 * target);
+      balance_errors.push_back(std::abs(balance_error));
+    }
+  // The balance's error is IMPL-EX's: it falls with the target (measured:
+  // 2.9 % and 1.35 % at 0.05 and 0.0125).
+  EXPECT_LT(balance_errors[1], 0.75 * balance_errors[0]);
 }
 
 TEST(PathFollowing, CrisfieldArcLengthFollowsTheSameCurve)
@@ -396,6 +485,14 @@ TEST(PathFollowing, BadParametersAreNamed)
                     "impl-ex\n set Target step error = 0\nend\n")
               .find("Target step error"),
             std::string::npos);
+  EXPECT_NE(message("subsection Path following\n set Damage integration = "
+                    "impl-ex\n set Relaxation tolerance = 0\nend\n")
+              .find("Relaxation tolerance"),
+            std::string::npos);
+  EXPECT_EQ(message("subsection Path following\n set Damage integration = "
+                    "impl-ex\n set Relaxation factor = 0\n set Relaxation "
+                    "tolerance = 0\nend\n"),
+            "");
   // A misspelt constraint is refused by the pattern, with the choices.
   EXPECT_THROW(parse("subsection Path following\n set Constraint = arc\nend\n"),
                std::exception);

@@ -413,7 +413,9 @@ namespace grainczm
       for (const char *name : {"newton_iterations",
                                "constraint",
                                "path_increment",
-                               "step_dissipation_J_per_m"})
+                               "step_dissipation_J_per_m",
+                               "relaxation_factor",
+                               "relaxation_dissipation_J_per_m"})
         columns.push_back(name);
       std::optional<Output::StatisticsTable> statistics;
       on_root(communicator, [&]() { statistics.emplace(out, columns); });
@@ -425,7 +427,9 @@ namespace grainczm
       double            displacement = 0;
       double            peak_stress  = 0.;
       unsigned int      step         = 0;
-      dealii::Timer     timer;
+      // What the dashpots of IMPL-EX's relaxation steps dissipated [J/m].
+      double        relaxation_dissipation = 0.;
+      dealii::Timer timer;
       // Where the time goes, summed over the run (printed at its end).
       std::ostringstream  timing;
       dealii::TimerOutput timers(communicator,
@@ -460,11 +464,17 @@ namespace grainczm
                   << (path_parameters.damage_integration ==
                           Solvers::PathFollowingParameters::DamageIntegration::
                             impl_ex ?
-                        " at the smallest IMPL-EX step (there is no static "
-                        "equilibrium near this state: past the peak, the "
-                        "cracks have most likely joined into a mechanism "
-                        "that slides on the residual friction; the explicit "
-                        "solver follows such a collapse dynamically)" :
+                        (path_parameters.relaxation_factor > 0 ?
+                           " at the smallest IMPL-EX step, and relaxation "
+                           "steps do not converge even with the stiffest "
+                           "dashpots (Path following/Relaxation factor; "
+                           "doc/path_following.md)" :
+                           " at the smallest IMPL-EX step (there is no "
+                           "static equilibrium near this state: past the "
+                           "peak, the cracks have most likely joined into a "
+                           "mechanism that slides on the residual friction; "
+                           "Path following/Relaxation factor > 0 follows it "
+                           "as the explicit solver does)") :
                       path_parameters.constraint ==
                           Solvers::PathFollowingParameters::Constraint::
                             displacement ?
@@ -477,11 +487,14 @@ namespace grainczm
           ++step;
           displacement       = result.load_factor;
           const double force = model.top_reaction();
-          auto         row   = common_row(step, displacement, u);
+          relaxation_dissipation += result.relaxation_dissipation;
+          auto row = common_row(step, displacement, u);
           for (const double value : {static_cast<double>(result.iterations),
                                      static_cast<double>(result.constraint),
                                      result.path_increment,
-                                     result.dissipation})
+                                     result.dissipation,
+                                     result.relaxation_factor,
+                                     relaxation_dissipation})
             row.push_back(value);
           if (root) // a long run never loses what it computed
             statistics->add_row(row);
@@ -498,8 +511,14 @@ namespace grainczm
                 << result.path_increment << "]";
           if (path_parameters.damage_integration ==
               Solvers::PathFollowingParameters::DamageIntegration::impl_ex)
-            log << "  [impl-ex step " << result.path_increment << " m, error "
-                << result.step_error << "]";
+            {
+              log << "  [impl-ex step " << result.path_increment << " m, error "
+                  << result.step_error << "]";
+              if (result.relaxation_factor > 0)
+                log << "  [relaxation: dashpots " << result.relaxation_factor
+                    << " x interface stiffness, carrying " << result.imbalance
+                    << " of the reactions]";
+            }
           log << "\n";
           log.flush();
           if (run.output_every > 0 && step % run.output_every == 0)
@@ -518,6 +537,11 @@ namespace grainczm
               break;
             }
         }
+      if (relaxation_dissipation > 0)
+        log << "Relaxation steps: their dashpots dissipated "
+            << relaxation_dissipation << " J/m, against "
+            << model.dissipated_energy()
+            << " J/m dissipated by the interfaces.\n";
       log << "Done: " << step << " steps in " << timer.wall_time()
           << " s; results in " << out.string() << "\n";
       timers.print_wall_time_statistics(communicator);

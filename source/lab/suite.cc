@@ -227,9 +227,11 @@ namespace grainczm
         << "  set Number of steps                 = " << suite.n_steps
         << "\n"
         // IMPL-EX shortens its steps while cracks run (down to Path
-        // following/Minimum step fraction), so it takes more of them.
+        // following/Minimum step fraction) and relaxes at a fixed platen
+        // where they run on (the recalibrated quick UCS: 2,045 steps to
+        // 50 % post-peak at 50 nominal ones), so it takes many more.
         << "  set Maximum steps                   = "
-        << (suite.impl_ex && !suite.explicit_solver ? 40 : 10) * suite.n_steps
+        << (suite.impl_ex && !suite.explicit_solver ? 100 : 10) * suite.n_steps
         << "\n"
         << "  set Stop at fraction of peak stress = 0.5\n"
         << "  set Snapshot every (steps)          = "

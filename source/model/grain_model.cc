@@ -838,6 +838,14 @@ namespace grainczm
       double *g_local         = energy_release_ghost.trilinos_vector()[0];
       trial_dissipation_local = 0.;
       trial_release_local     = 0.;
+      trial_relaxation_local  = 0.;
+      const bool relaxing     = relaxation_factor > 0;
+      double    *v_force      = nullptr;
+      if (relaxing)
+        {
+          relaxation_ghost.trilinos_vector().PutScalar(0.);
+          v_force = relaxation_ghost.trilinos_vector()[0];
+        }
 
       // Interfaces: the law at every point this process evaluates, the jump
       // in the local frame.
@@ -895,8 +903,32 @@ namespace grainczm
             book_trial_state(point, jump, response, with_tangent);
           const Tensor<1, dim> release_force =
             point.weight * transpose(point.rotation) * release_gradient;
-          const Tensor<1, dim> force =
+          Tensor<1, dim> force =
             point.weight * transpose(point.rotation) * response.traction;
+          // Relaxation: the dashpot beside the law (not part of the point's
+          // traction, work or energies, which stay the law's).
+          Tensor<1, dim> dashpot_stiffness, dashpot_force;
+          if (relaxing)
+            {
+              const auto          &properties = laws[point.law].properties();
+              const Tensor<1, dim> moved      = jump - point.committed_jump;
+              Tensor<1, dim>       traction;
+              for (unsigned int c = 0; c < dim; ++c)
+                {
+                  dashpot_stiffness[c] =
+                    relaxation_factor * (c == 0 ? properties.normal_stiffness :
+                                                  properties.shear_stiffness);
+                  traction[c] = dashpot_stiffness[c] * moved[c];
+                }
+              const unsigned int id = owned_points[index];
+              trial_dashpot[id]     = traction;
+              trial_relaxation_local +=
+                point.weight * 0.5 *
+                ((committed_dashpot[id] + traction) * moved);
+              dashpot_force =
+                point.weight * transpose(point.rotation) * traction;
+              force += dashpot_force;
+            }
           // Local DoF order: for each pair k, dim DoFs of a then dim of b;
           // sign -1 on a, +1 on b (the jump is b - a).
           const unsigned int n = 2 * dim * point.n_pairs;
@@ -917,12 +949,19 @@ namespace grainczm
                     g_local[side == 0 ? point.ghost_a[k][c] :
                                         point.ghost_b[k][c]] +=
                       factor[i] * release_force[c];
+                  if (relaxing)
+                    v_force[side == 0 ? point.ghost_a[k][c] :
+                                        point.ghost_b[k][c]] +=
+                      factor[i] * dashpot_force[c];
                 }
           if (with_tangent)
             {
+              Tensor<2, dim> local_tangent = response.tangent;
+              for (unsigned int c = 0; c < dim; ++c)
+                local_tangent[c][c] += dashpot_stiffness[c];
               const Tensor<2, dim> k = point.weight *
                                        transpose(point.rotation) *
-                                       response.tangent * point.rotation;
+                                       local_tangent * point.rotation;
               point_matrix.reinit(n, n);
               for (unsigned int i = 0; i < n; ++i)
                 for (unsigned int j = 0; j < n; ++j)
@@ -996,6 +1035,16 @@ namespace grainczm
                                                   *ghost_importer,
                                                   Epetra_AddLocalAlso);
         AssertThrow(error == 0, ExcTrilinosError(error));
+        if (relaxing)
+          {
+            relaxation_force.trilinos_vector().PutScalar(0.);
+            const int error = relaxation_force.trilinos_vector().Export(
+              relaxation_ghost.trilinos_vector(),
+              *ghost_importer,
+              Epetra_AddLocalAlso);
+            AssertThrow(error == 0, ExcTrilinosError(error));
+            distribute_correction(relaxation_force);
+          }
         if (with_tangent)
           {
             platen_load_vector.compress(VectorOperation::add);
@@ -1228,9 +1277,21 @@ namespace grainczm
             std::max(std::abs(difference[0]) / properties.tensile_strength,
                      std::sqrt(shear_difference) / shear_strength);
           // (Zero where the held and the implicit state agree: below the
-          // peak, and where the damage neither grew nor was held above
-          // its committed value.)
-          largest = std::max({largest, increment, traction_error});
+          // peak, and where the damage grew as extrapolated.)
+          // The damage's error: how far the law's damage is from the one
+          // held in the step (its increment where nothing was
+          // extrapolated). A point whose damage grows steadily is
+          // extrapolated well and does not hold the step back.
+          const double held_damage =
+            std::min(1.,
+                     point.committed.max_damage +
+                       (damage_increments.empty() ?
+                          0. :
+                          std::max(0., damage_extrapolation_ratio) *
+                            damage_increments[index]));
+          const double damage_error =
+            std::abs(response.history.max_damage - held_damage);
+          largest = std::max({largest, damage_error, traction_error});
           if (increment == 0.)
             {
               book_trial_state(point, point.trial_jump, response, false);
@@ -1262,12 +1323,47 @@ namespace grainczm
 
     template <int dim>
     void
+    GrainModel<dim>::set_relaxation_factor(const double factor)
+    {
+      AssertThrow(factor >= 0, ExcMessage("A relaxation factor is >= 0."));
+      relaxation_factor = factor;
+      if (factor > 0 && relaxation_force.size() == 0)
+        {
+          relaxation_force.reinit(external_force);
+          relaxation_ghost.reinit(force_ghost);
+          committed_dashpot.assign(points.size(), Tensor<1, dim>());
+          trial_dashpot = committed_dashpot;
+        }
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::relaxation_imbalance() const
+    {
+      if (relaxation_factor == 0.)
+        return 0.;
+      return relaxation_force.l2_norm() / force_scale();
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::trial_relaxation_dissipation() const
+    {
+      return sum(trial_relaxation_local);
+    }
+
+    template <int dim>
+    void
     GrainModel<dim>::commit()
     {
       if (damage_extrapolation_ratio >= 0) // IMPL-EX: the next extrapolation
         for (const unsigned int index : owned_points)
           damage_increments[index] =
             points[index].trial.max_damage - points[index].committed.max_damage;
+      if (!committed_dashpot.empty()) // relaxation: the dashpots' tractions
+        for (const unsigned int index : owned_points)
+          committed_dashpot[index] =
+            relaxation_factor > 0 ? trial_dashpot[index] : Tensor<1, dim>();
       for (auto &point : points)
         if (point.owned)
           commit_point(point);

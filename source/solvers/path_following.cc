@@ -94,8 +94,9 @@ namespace grainczm
                         "0.05",
                         Patterns::Double(0),
                         "impl-ex: the error a step may make at an interface "
-                        "point whose damage grows: the larger of its damage "
-                        "increment and of the difference between its held "
+                        "point whose damage grows: the larger of the "
+                        "difference between its held (extrapolated) and its "
+                        "implicit damage, and of that between its held "
                         "and its implicit traction (normal part over f_t, "
                         "shear part over the shear strength at its normal "
                         "stress). The platen step shrinks after steps that "
@@ -107,6 +108,26 @@ namespace grainczm
                         Patterns::Double(0),
                         "impl-ex: the smallest platen step, as a fraction of "
                         "the nominal one (Run/Number of steps) [-].");
+      prm.declare_entry(
+        "Relaxation factor",
+        "1",
+        Patterns::Double(0),
+        "impl-ex: where no platen step finds an equilibrium within the "
+        "error (Newton fails, or even the shortest step errs by more than "
+        "twice Target step error because cracks run at a fixed platen), "
+        "the run goes on with relaxation steps: the shortest platen step "
+        "with a dashpot beside the law at every interface point, whose "
+        "stiffness is this factor times the interface's elastic stiffness "
+        "at first, then adapts to the step error. It plays the part of the "
+        "explicit solver's damped cycling at a fixed platen "
+        "(doc/path_following.md). 0: no relaxation; the run stops there "
+        "[-].");
+      prm.declare_entry("Relaxation tolerance",
+                        "1e-4",
+                        Patterns::Double(0),
+                        "impl-ex: relaxation ends, and platen steps resume, "
+                        "once the dashpots carry less than this fraction of "
+                        "the reactions [-].");
       prm.leave_subsection();
     }
 
@@ -135,6 +156,8 @@ namespace grainczm
                                 DamageIntegration::implicit;
       target_step_error     = prm.get_double("Target step error");
       minimum_step_fraction = prm.get_double("Minimum step fraction");
+      relaxation_factor     = prm.get_double("Relaxation factor");
+      relaxation_tolerance  = prm.get_double("Relaxation tolerance");
       prm.leave_subsection();
       if (damage_integration == DamageIntegration::impl_ex)
         {
@@ -150,6 +173,10 @@ namespace grainczm
           if (!(minimum_step_fraction > 0 && minimum_step_fraction <= 1))
             throw InputError("Path following/Minimum step fraction must lie "
                              "in (0, 1].");
+          if (relaxation_factor > 0 &&
+              !(relaxation_tolerance > 0 && relaxation_tolerance < 1))
+            throw InputError("Path following/Relaxation tolerance must lie "
+                             "in (0, 1).");
         }
       if (!(constraint_tolerance > 0 && constraint_tolerance < 1))
         throw InputError(
@@ -232,7 +259,8 @@ namespace grainczm
     PathFollowing<dim>::solve_displacement(Model::VectorType   &trial,
                                            const double         increment,
                                            PathStep            &step,
-                                           dealii::TimerOutput *timer)
+                                           dealii::TimerOutput *timer,
+                                           const double extrapolation_ratio)
     {
       // Predictor: the last increment scaled to this one, if that was a
       // displacement step too (after a snap-back it may point backwards).
@@ -252,7 +280,9 @@ namespace grainczm
         // target was tried: the recalibrated UCS then stops 2.6 % below
         // its peak instead of 8 %, doc/path_following.md.)
         model.extrapolate_damage(
-          last_load_increment != 0. ?
+          extrapolation_ratio >= 0 ?
+            extrapolation_ratio :
+          last_load_increment != 0. && last_relaxation == 0. ?
             std::min(2., std::abs(increment / last_load_increment)) :
             0.);
       const NewtonResult result = newton.solve_step(model, trial, timer);
@@ -275,24 +305,9 @@ namespace grainczm
       // in the steps before: that is the path.)
       if (impl_ex)
         {
-          // The law's own damage at the converged jumps. A step in which it
-          // outran the target by far was too long for the extrapolation;
-          // at the smallest step the cracks run at a fixed platen (a
-          // snap-back), which the step then follows.
+          // The law's own damage at the converged jumps; whether the step
+          // erred too much is the caller's to judge (advance_impl_ex()).
           step.step_error = model.update_damage_implicitly();
-          const bool shortest =
-            std::abs(increment) <= parameters.minimum_step_fraction *
-                                     std::abs(displacement_increment) *
-                                     (1 + 1e-12);
-          if (!shortest && step.step_error > 2 * parameters.target_step_error)
-            {
-              std::ostringstream reason;
-              reason << "IMPL-EX: a " << std::abs(increment)
-                     << " m step errs by " << step.step_error
-                     << " (damage increment or traction over strength), more "
-                        "than twice Target step error";
-              return reason.str();
-            }
           return "";
         }
       const double peak =
@@ -459,6 +474,7 @@ namespace grainczm
                        parameters.minimum_step_fraction,
                        1.);
         }
+      last_relaxation     = step.relaxation_factor;
       step.dissipation    = model.trial_dissipation_increment();
       step.energy_release = model.trial_energy_release();
       step.load_increment = model.platen_shortening() - lambda;
@@ -480,6 +496,9 @@ namespace grainczm
     PathFollowing<dim>::advance(Model::VectorType   &u,
                                 dealii::TimerOutput *timer)
     {
+      if (parameters.damage_integration ==
+          PathFollowingParameters::DamageIntegration::impl_ex)
+        return advance_impl_ex(u, timer);
       PathStep           step;
       std::ostringstream notes;
       const bool automatic    = parameters.constraint == Constraint::automatic;
@@ -521,23 +540,6 @@ namespace grainczm
                         }
                       step.notes = notes.str();
                       return step;
-                    }
-                  if (failure.rfind("IMPL-EX", 0) == 0)
-                    {
-                      // Shorter by what the error asks, and the shortest
-                      // step for the last try (which it then passes).
-                      const double shortest = parameters.minimum_step_fraction *
-                                              std::abs(displacement_increment);
-                      double next = std::abs(increment) *
-                                    std::clamp(parameters.target_step_error /
-                                                 step.step_error,
-                                               0.1,
-                                               0.5);
-                      if (cut + 1 >= max_cut_backs || next < shortest)
-                        next = shortest;
-                      notes << failure << "; " << next << " m instead\n";
-                      increment = std::copysign(next, increment);
-                      continue;
                     }
                   notes << "displacement control: " << failure << " for a "
                         << increment << " m step; halving it\n";
@@ -644,6 +646,166 @@ namespace grainczm
         }
       step.notes     = notes.str();
       step.converged = false;
+      return step;
+    }
+
+    template <int dim>
+    PathStep
+    PathFollowing<dim>::advance_impl_ex(Model::VectorType   &u,
+                                        dealii::TimerOutput *timer)
+    {
+      std::ostringstream notes;
+      if (relaxation_factor > 0)
+        return relax(u, notes, timer);
+      PathStep          step;
+      Model::VectorType trial = model.create_vector();
+      const double      shortest =
+        parameters.minimum_step_fraction * std::abs(displacement_increment);
+      const bool can_relax = parameters.relaxation_factor > 0;
+      double     increment = displacement_increment * step_fraction;
+      for (unsigned int cut = 0; cut <= max_cut_backs; ++cut)
+        {
+          trial = u;
+          const std::string failure =
+            solve_displacement(trial, increment, step, timer);
+          const bool at_shortest =
+            std::abs(increment) <= shortest * (1 + 1e-12);
+          const bool too_far =
+            failure.empty() &&
+            step.step_error > 2 * parameters.target_step_error;
+          // Without relaxation the shortest step is taken whatever its
+          // error: the cracks then run at a nearly fixed platen in steps
+          // of that length.
+          if (failure.empty() && (!too_far || (at_shortest && !can_relax)))
+            {
+              step.constraint = Constraint::displacement;
+              accept(u, trial, step);
+              step.notes = notes.str();
+              return step;
+            }
+          if (can_relax && (!failure.empty() || at_shortest))
+            {
+              // No equilibrium near (a mechanism), or cracks that run at a
+              // fixed platen: relaxation steps, as the explicit solver
+              // cycles with the platen stopped.
+              notes << "IMPL-EX: "
+                    << (failure.empty() ? "the shortest step errs by " +
+                                            std::to_string(step.step_error) :
+                                          failure)
+                    << "; relaxation steps with dashpots of "
+                    << parameters.relaxation_factor
+                    << " times the interface stiffness\n";
+              relaxation_factor = parameters.relaxation_factor;
+              return relax(u, notes, timer);
+            }
+          if (!failure.empty())
+            {
+              notes << "displacement control: " << failure << " for a "
+                    << increment << " m step; halving it\n";
+              increment /= 2;
+              continue;
+            }
+          // Shorter by what the error asks, and the shortest step for the
+          // last try.
+          double next =
+            std::abs(increment) *
+            std::clamp(parameters.target_step_error / step.step_error,
+                       0.1,
+                       0.5);
+          if (cut + 1 >= max_cut_backs || next < shortest)
+            next = shortest;
+          notes << "IMPL-EX: a " << std::abs(increment) << " m step errs by "
+                << step.step_error
+                << " (held against implicit damage or traction), more than "
+                   "twice Target step error; "
+                << next << " m instead\n";
+          increment = std::copysign(next, increment);
+        }
+      step.notes     = notes.str();
+      step.converged = false;
+      return step;
+    }
+
+    template <int dim>
+    PathStep
+    PathFollowing<dim>::relax(Model::VectorType   &u,
+                              std::ostringstream  &notes,
+                              dealii::TimerOutput *timer)
+    {
+      PathStep          step;
+      Model::VectorType trial = model.create_vector();
+      const double increment  = std::copysign(parameters.minimum_step_fraction *
+                                               std::abs(displacement_increment),
+                                             displacement_increment);
+      // Beyond these the dashpots hold the interfaces rigid, or no longer
+      // act.
+      const double stiffest = 1e6 * parameters.relaxation_factor,
+                   softest  = 1e-6 * parameters.relaxation_factor;
+      for (;;)
+        {
+          model.set_relaxation_factor(relaxation_factor);
+          trial = u;
+          // A relaxation step's pseudo-time is in inverse proportion to
+          // its dashpots' stiffness: the damage is extrapolated by the
+          // ratio of the last step's factor to this one's (not at all
+          // after a platen step, whose time is another).
+          const std::string failure =
+            solve_displacement(trial,
+                               increment,
+                               step,
+                               timer,
+                               last_relaxation > 0 ?
+                                 std::min(2.,
+                                          last_relaxation / relaxation_factor) :
+                                 0.);
+          const bool too_far =
+            failure.empty() &&
+            step.step_error > 2 * parameters.target_step_error;
+          if (failure.empty() && (!too_far || relaxation_factor >= stiffest))
+            break;
+          if (relaxation_factor >= stiffest)
+            {
+              notes << "relaxation: " << failure << " even with dashpots "
+                    << relaxation_factor << " times the interface stiffness\n";
+              model.set_relaxation_factor(0.);
+              step.notes     = notes.str();
+              step.converged = false;
+              return step;
+            }
+          const double growth =
+            too_far ?
+              std::max(2., step.step_error / parameters.target_step_error) :
+              4.;
+          notes << "relaxation: "
+                << (too_far ?
+                      "the step errs by " + std::to_string(step.step_error) :
+                      failure)
+                << " with factor " << relaxation_factor << "; dashpots "
+                << growth << " times stiffer\n";
+          relaxation_factor = std::min(stiffest, relaxation_factor * growth);
+        }
+      step.constraint             = Constraint::displacement;
+      step.relaxation_factor      = relaxation_factor;
+      step.imbalance              = model.relaxation_imbalance();
+      step.relaxation_dissipation = model.trial_relaxation_dissipation();
+      accept(u, trial, step);
+      // Softer dashpots after steps well within the error: the jumps then
+      // move further per step, and the relaxation ends sooner.
+      // (At most halved: softer by more, the next step's extrapolation,
+      // in proportion, errs too much and is redone.)
+      relaxation_factor = std::max(
+        softest,
+        relaxation_factor *
+          std::clamp(step.step_error / parameters.target_step_error, 0.5, 4.));
+      if (step.imbalance < parameters.relaxation_tolerance)
+        {
+          notes << "relaxation ends: the dashpots carry " << step.imbalance
+                << " of the reactions; platen steps again\n";
+          relaxation_factor = 0.;
+          model.set_relaxation_factor(0.);
+          step_fraction = parameters.minimum_step_fraction;
+        }
+      step.notes = notes.str();
       return step;
     }
 

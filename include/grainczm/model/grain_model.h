@@ -245,16 +245,45 @@ namespace grainczm
        * work integrated along the straight path from its committed jump in
        * sub-steps, since a step may cross much of the softening at once.
        * Returns the step's IMPL-EX error (collective): over the points,
-       * the largest of their damage increments and of the difference of
-       * held and implicit traction (normal part over f_t, shear part over
-       * the shear strength at the current normal stress) (an intact point
-       * held past its peak overshoots its strength without much damage
+       * the largest of the difference of held and implicit damage (the
+       * damage increment where nothing was extrapolated) and of the
+       * difference of held and implicit traction (normal part over f_t, shear
+       * part over the shear strength at the current normal stress) (an intact
+       * point held past its peak overshoots its strength without much damage
        * when its softening is long).
        * commit() then records each point's increment for the next
        * extrapolation.
        */
       double
       update_damage_implicitly();
+
+      /**
+       * Relaxation (doc/path_following.md): from now on assemble() puts a
+       * dashpot beside the law at every interface point, the traction
+       * @p factor diag(k_n, k_sh) (jump - committed jump): a backward-Euler
+       * step of a viscous regularisation whose viscosity over the step's
+       * pseudo-time is @p factor times the interface's elastic stiffness.
+       * It makes the tangent positive definite where the cracks have
+       * joined into a mechanism, and its force vanishes once the jumps stop
+       * moving, so a sequence of such steps ends in a static equilibrium.
+       * 0 switches it off (collective).
+       */
+      void
+      set_relaxation_factor(const double factor);
+
+      /// After assemble() with a relaxation factor: the norm of the
+      /// dashpots' force on the free DoFs over force_scale(), i.e. how far
+      /// the state is from static equilibrium without them (collective).
+      double
+      relaxation_imbalance() const;
+
+      /// After assemble(): the energy the dashpots dissipate in the trial
+      /// step, the trapezoid of their committed and trial traction over
+      /// the jump's increment, as for the law (the committed state is in
+      /// equilibrium with the dashpots of the step before) (collective)
+      /// [J/m].
+      double
+      trial_relaxation_dissipation() const;
 
       /**
        * assemble(u, false) followed by commit(), with each interface point
@@ -530,6 +559,15 @@ namespace grainczm
       VectorType energy_release_gradient_vector, energy_release_ghost,
         platen_load_vector, dirichlet_platen_load;
       double trial_dissipation_local = 0., trial_release_local = 0.;
+      /// Relaxation: the dashpots' factor (0: off), their force (owned and
+      /// ghosted layout), their traction at each point (committed and
+      /// trial; kept apart from InterfacePoint, whose size the explicit
+      /// step's memory traffic feels) and their dissipation in the trial
+      /// step (local).
+      double                              relaxation_factor = 0.;
+      VectorType                          relaxation_force, relaxation_ghost;
+      std::vector<dealii::Tensor<1, dim>> committed_dashpot, trial_dashpot;
+      double                              trial_relaxation_local = 0.;
       /// Built once: deal.II's vector assignment would build one per import.
       std::unique_ptr<Epetra_Import>     ghost_importer;
       std::vector<CohesiveLaw::Law<dim>> laws;

@@ -7,6 +7,7 @@
 #include <grainczm/model/grain_model.h>
 #include <grainczm/solvers/newton.h>
 
+#include <sstream>
 #include <string>
 
 namespace grainczm
@@ -68,6 +69,14 @@ namespace grainczm
       /// IMPL-EX: the smallest platen step, as a fraction of the nominal
       /// one [-].
       double minimum_step_fraction = 1e-3;
+      /// IMPL-EX: the first relaxation factor, the dashpots' stiffness over
+      /// the interfaces' (GrainModel::set_relaxation_factor()), of the
+      /// relaxation steps taken where no platen step finds an equilibrium
+      /// within the error; 0: none, the run stops there [-].
+      double relaxation_factor = 1.;
+      /// IMPL-EX: relaxation ends once the dashpots carry less than this
+      /// fraction of the reactions (GrainModel::relaxation_imbalance()).
+      double relaxation_tolerance = 1e-4;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -98,6 +107,12 @@ namespace grainczm
       unsigned int linear_iterations = 0;
       /// IMPL-EX: the step's error (GrainModel::update_damage_implicitly()).
       double step_error = 0.;
+      /// A relaxation step: its dashpots' factor (0 for a plain step), the
+      /// fraction of the reactions they carry at its end, and the energy
+      /// they dissipated in it [J/m].
+      double relaxation_factor      = 0.;
+      double imbalance              = 0.;
+      double relaxation_dissipation = 0.;
       /// Switches and cut-backs, one line each, for the log.
       std::string notes;
     };
@@ -139,11 +154,34 @@ namespace grainczm
 
       /// Newton under displacement control to lambda + @p increment; why it
       /// failed, or empty.
+      /// (IMPL-EX: the damage extrapolated by @p extrapolation_ratio times
+      /// the last step's increment; negative: by the ratio of this
+      /// platen step to the last one.)
       std::string
       solve_displacement(Model::VectorType   &trial,
                          const double         increment,
                          PathStep            &step,
-                         dealii::TimerOutput *timer);
+                         dealii::TimerOutput *timer,
+                         const double         extrapolation_ratio = -1.);
+
+      /// One step under IMPL-EX: a platen step whose length the step error
+      /// controls, or, where none finds an equilibrium within the error, a
+      /// relaxation step.
+      PathStep
+      advance_impl_ex(Model::VectorType &u, dealii::TimerOutput *timer);
+
+      /**
+       * A relaxation step: the shortest platen step with dashpots beside
+       * the interface law (GrainModel::set_relaxation_factor()), stiffer
+       * until the step converges within the error, softer after steps
+       * that stay below it. Relaxation ends when the dashpots carry less
+       * than Relaxation tolerance of the reactions: the state is then a
+       * static equilibrium of the law alone.
+       */
+      PathStep
+      relax(Model::VectorType   &u,
+            std::ostringstream  &notes,
+            dealii::TimerOutput *timer);
 
       /// Bordered Newton under the dissipation or Crisfield constraint.
       bool
@@ -182,7 +220,11 @@ namespace grainczm
       double            last_load_increment = 0.;
       Constraint        last_constraint     = Constraint::displacement;
       /// IMPL-EX: the platen step as a fraction of the nominal one.
-      double       step_fraction      = 1.;
+      double step_fraction = 1.;
+      /// IMPL-EX: the relaxation factor in force (0: not relaxing), and
+      /// that of the last accepted step (0: a platen step).
+      double       relaxation_factor  = 0.;
+      double       last_relaxation    = 0.;
       double       committed_reaction = 0.;
       double       peak_reaction      = 0.;
       unsigned int n_accepted         = 0;
