@@ -878,13 +878,7 @@ namespace grainczm
               global_jump[c] += point.shape[k] * (v_local[point.ghost_b[k][c]] -
                                                   v_local[point.ghost_a[k][c]]);
           const Tensor<1, dim> jump = point.rotation * global_jump;
-          // IMPL-EX: the damage held at its extrapolation.
-          const double held_damage =
-            damage_extrapolation_ratio < 0 ?
-              -1. :
-              point.committed.max_damage +
-                damage_extrapolation_ratio *
-                  damage_increments[owned_points[index]];
+          const double held_damage  = held_damage_of(owned_points[index]);
           // The tangent only when it is assembled: traction() is several
           // times cheaper than evaluate() (line-search residuals).
           CohesiveLaw::Response<dim> response;
@@ -1276,21 +1270,16 @@ namespace grainczm
           const double traction_error =
             std::max(std::abs(difference[0]) / properties.tensile_strength,
                      std::sqrt(shear_difference) / shear_strength);
-          // (Zero where the held and the implicit state agree: below the
-          // peak, and where the damage grew as extrapolated.)
           // The damage's error: how far the law's damage is from the one
           // held in the step (its increment where nothing was
           // extrapolated). A point whose damage grows steadily is
-          // extrapolated well and does not hold the step back.
-          const double held_damage =
-            std::min(1.,
-                     point.committed.max_damage +
-                       (damage_increments.empty() ?
-                          0. :
-                          std::max(0., damage_extrapolation_ratio) *
-                            damage_increments[index]));
-          const double damage_error =
-            std::abs(response.history.max_damage - held_damage);
+          // extrapolated well and does not hold the step back. (Both
+          // errors are zero where the held and the implicit state agree:
+          // below the peak, and where the damage grew as extrapolated.)
+          const double held         = held_damage_of(index);
+          const double damage_error = std::abs(
+            response.history.max_damage -
+            (held < 0 ? point.committed.max_damage : std::min(1., held)));
           largest = std::max({largest, damage_error, traction_error});
           if (increment == 0.)
             {
@@ -1319,6 +1308,16 @@ namespace grainczm
           book_trial_state(point, point.trial_jump, response, false, &work);
         }
       return Utilities::MPI::max(largest, communicator);
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::held_damage_of(const unsigned int index) const
+    {
+      if (damage_extrapolation_ratio < 0)
+        return -1.;
+      return points[index].committed.max_damage +
+             damage_extrapolation_ratio * damage_increments[index];
     }
 
     template <int dim>

@@ -546,6 +546,11 @@ namespace grainczm
       /// damage increment of each point's last committed step (mesh order).
       double              damage_extrapolation_ratio = -1.;
       std::vector<double> damage_increments;
+      /// IMPL-EX: the damage point @p index is held at in a step, its
+      /// committed damage plus the extrapolated increment (the law caps it
+      /// at 1); -1 when the damage is not held.
+      double
+      held_damage_of(const unsigned int index) const;
 
       /// grain_stiffness by node blocks, for the residual's K_grains u.
       NodeBlockStiffness<dim> grain_blocks;
