@@ -4,16 +4,21 @@
 // switched to automatically) traces u = sigma L / E' + w(sigma) through the
 // snap-back to full separation, and the energy it dissipates is the law's
 // work to separation. Also: the platen load vector against a finite
-// difference, and bad parameters.
+// difference, bad parameters, and the direct solver's reuse of its
+// analysis.
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
 
 #include <grainczm/base/exceptions.h>
 #include <grainczm/cohesive_law/softening_function.h>
+#include <grainczm/solvers/direct_solver.h>
 #include <grainczm/solvers/path_following.h>
 
 #include "model_fixtures.h"
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 
 using namespace grainczm;
@@ -496,4 +501,83 @@ TEST(PathFollowing, BadParametersAreNamed)
   // A misspelt constraint is refused by the pattern, with the choices.
   EXPECT_THROW(parse("subsection Path following\n set Constraint = arc\nend\n"),
                std::exception);
+}
+
+namespace
+{
+  // An unsymmetric tridiagonal matrix (diagonal 4 + shift, -1 below, -2
+  // above) over the processes of the run.
+  dealii::TrilinosWrappers::SparseMatrix
+  tridiagonal(const unsigned int n, const double shift, const bool with_far)
+  {
+    const MPI_Comm     comm = MPI_COMM_WORLD;
+    const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm),
+                       size = dealii::Utilities::MPI::n_mpi_processes(comm);
+    dealii::IndexSet owned(n);
+    owned.add_range(rank * n / size, (rank + 1) * n / size);
+    dealii::TrilinosWrappers::SparsityPattern pattern(owned, comm);
+    for (const auto i : owned)
+      for (int j = int(i) - 1; j <= int(i) + 1; ++j)
+        if (j >= 0 && j < int(n))
+          pattern.add(i, j);
+    if (with_far && owned.is_element(0))
+      pattern.add(0, n - 1);
+    pattern.compress();
+    dealii::TrilinosWrappers::SparseMatrix matrix(pattern);
+    for (const auto i : owned)
+      {
+        matrix.set(i, i, 4. + shift);
+        if (i > 0)
+          matrix.set(i, i - 1, -1.);
+        if (i + 1 < n)
+          matrix.set(i, i + 1, -2.);
+      }
+    if (with_far && owned.is_element(0))
+      matrix.set(0, n - 1, 0.5);
+    matrix.compress(dealii::VectorOperation::insert);
+    return matrix;
+  }
+
+  // |x - x_exact|_inf after solving K x = K x_exact.
+  double
+  solve_error(Solvers::DirectSolver                        &solver,
+              const dealii::TrilinosWrappers::SparseMatrix &matrix)
+  {
+    dealii::TrilinosWrappers::MPI::Vector exact(
+      matrix.locally_owned_range_indices(), MPI_COMM_WORLD),
+      b(exact), x(exact);
+    for (const auto i : matrix.locally_owned_range_indices())
+      exact(i) = std::sin(1. + i);
+    exact.compress(dealii::VectorOperation::insert);
+    matrix.vmult(b, exact);
+    solver.factorize(matrix);
+    solver.solve(x, b);
+    x -= exact;
+    return x.linfty_norm();
+  }
+} // namespace
+
+// The direct solver analyses the pattern once and factorizes the values of
+// each call: new values give the new solution, a new pattern a new analysis.
+TEST(DirectSolver, KeepsItsAnalysisWhileThePatternStays)
+{
+  for (const std::string package : {"Amesos_Mumps", "Amesos_Klu"})
+    {
+      // The matrices outlive the solver, which keeps a pointer to the
+      // last one it analysed (as the model's tangent outlives its solvers).
+      auto                  matrix = tridiagonal(60, 0., false);
+      const auto            other  = tridiagonal(60, 3., false);
+      const auto            wider  = tridiagonal(60, 0., true);
+      Solvers::DirectSolver solver(package);
+      EXPECT_LT(solve_error(solver, matrix), 1e-12) << package;
+      // The same matrix with other values (as the tangent of each Newton
+      // iteration): the old factors would give a wrong answer here.
+      matrix.copy_from(other);
+      EXPECT_LT(solve_error(solver, matrix), 1e-12) << package;
+      EXPECT_EQ(solver.n_symbolic_factorizations(), 1u) << package;
+      // Another pattern: analysed anew.
+      EXPECT_LT(solve_error(solver, wider), 1e-12) << package;
+      EXPECT_EQ(solver.n_symbolic_factorizations(), 2u) << package;
+    }
+  EXPECT_THROW(Solvers::DirectSolver("Amesos_Nonexistent"), std::exception);
 }

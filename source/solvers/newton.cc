@@ -59,6 +59,7 @@ namespace grainczm
     LinearSolver::LinearSolver(const LinearSolverParameters &parameters,
                                const dealii::DoFHandler<2>  &dof_handler)
         : parameters(parameters)
+        , direct(parameters.direct_package)
     {
       if (parameters.type == LinearSolverParameters::Type::iterative)
         dealii::DoFTools::extract_constant_modes(dof_handler,
@@ -68,15 +69,6 @@ namespace grainczm
 
     LinearSolver::~LinearSolver() = default;
 
-    dealii::TrilinosWrappers::SolverDirect
-    LinearSolver::make_direct_solver(dealii::SolverControl &control) const
-    {
-      return dealii::TrilinosWrappers::SolverDirect(
-        control,
-        dealii::TrilinosWrappers::SolverDirect::AdditionalData(
-          false, parameters.direct_package));
-    }
-
     unsigned int
     LinearSolver::solve(const Model::MatrixType &matrix,
                         Model::VectorType       &x,
@@ -84,9 +76,8 @@ namespace grainczm
     {
       if (parameters.type == LinearSolverParameters::Type::direct)
         {
-          dealii::SolverControl control(1, 0);
-          auto                  direct = make_direct_solver(control);
-          direct.solve(matrix, x, b);
+          direct.factorize(matrix);
+          direct.solve(x, b);
           return 1;
         }
       if (!amg || 2 * last_iterations > 3 * iterations_after_rebuild)
@@ -134,9 +125,7 @@ namespace grainczm
     {
       if (parameters.type == LinearSolverParameters::Type::direct)
         {
-          dealii::SolverControl control(1, 0);
-          auto                  direct = make_direct_solver(control);
-          direct.initialize(matrix);
+          direct.factorize(matrix);
           direct.solve(x1, b1);
           direct.solve(x2, b2);
           return 2;

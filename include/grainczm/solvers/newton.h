@@ -7,6 +7,7 @@
 #include <deal.II/lac/trilinos_solver.h>
 
 #include <grainczm/model/grain_model.h>
+#include <grainczm/solvers/direct_solver.h>
 
 #include <memory>
 #include <string>
@@ -47,7 +48,8 @@ namespace grainczm
      * space: the rigid translations) is kept between solves and rebuilt
      * when GMRES needs half as many iterations again as just after the
      * last rebuild: the tangent changes little from one Newton iteration
-     * (and, before cracking, from one step) to the next.
+     * (and, before cracking, from one step) to the next. The direct solver
+     * keeps its symbolic analysis likewise (DirectSolver).
      */
     class LinearSolver
     {
@@ -72,11 +74,9 @@ namespace grainczm
                 const Model::VectorType &b2);
 
     private:
-      /// The Amesos solver of the parameters (factorizes on use).
-      dealii::TrilinosWrappers::SolverDirect
-      make_direct_solver(dealii::SolverControl &control) const;
-
-      LinearSolverParameters                                     parameters;
+      LinearSolverParameters parameters;
+      /// Keeps the symbolic analysis of the tangent between solves.
+      DirectSolver                                               direct;
       std::vector<std::vector<bool>>                             constant_modes;
       std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
       unsigned int iterations_after_rebuild = 0;
