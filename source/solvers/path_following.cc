@@ -128,6 +128,16 @@ namespace grainczm
                         "impl-ex: relaxation ends, and platen steps resume, "
                         "once the dashpots carry less than this fraction of "
                         "the reactions [-].");
+      prm.declare_entry(
+        "Relaxation steps with loading",
+        "20",
+        Patterns::Integer(0),
+        "impl-ex: where a platen step fails right after a relaxation ended "
+        "(in equilibrium, yet none a platen step further: blocks that slide "
+        "on broken boundaries), this many relaxation steps take the "
+        "error-controlled platen step instead of the shortest (viscous "
+        "loading), twice as many each time it recurs before a platen step "
+        "succeeds. 0: never; such a run stops there [-].");
       prm.leave_subsection();
     }
 
@@ -158,6 +168,7 @@ namespace grainczm
       minimum_step_fraction = prm.get_double("Minimum step fraction");
       relaxation_factor     = prm.get_double("Relaxation factor");
       relaxation_tolerance  = prm.get_double("Relaxation tolerance");
+      viscous_loading_steps = prm.get_integer("Relaxation steps with loading");
       prm.leave_subsection();
       if (damage_integration == DamageIntegration::impl_ex)
         {
@@ -680,11 +691,28 @@ namespace grainczm
             {
               step.constraint = Constraint::displacement;
               accept(u, trial, step);
-              step.notes = notes.str();
+              relaxation_ended = false;
+              viscous_budget   = 0;
+              step.notes       = notes.str();
               return step;
             }
           if (can_relax && (!failure.empty() || at_shortest))
             {
+              if (!failure.empty() && relaxation_ended &&
+                  parameters.viscous_loading_steps > 0)
+                {
+                  // In equilibrium, and still no equilibrium one platen
+                  // step on: load with the dashpots for a while.
+                  viscous_budget = viscous_budget == 0 ?
+                                     parameters.viscous_loading_steps :
+                                     2 * viscous_budget;
+                  viscous_steps  = viscous_budget;
+                  notes << "IMPL-EX: a platen step fails right after a "
+                           "relaxation; viscous loading: the next "
+                        << viscous_steps
+                        << " relaxation steps take the error-controlled "
+                           "platen step\n";
+                }
               // No equilibrium near (a mechanism), or cracks that run at a
               // fixed platen: relaxation steps, as the explicit solver
               // cycles with the platen stopped.
@@ -734,9 +762,13 @@ namespace grainczm
     {
       PathStep          step;
       Model::VectorType trial = model.create_vector();
-      const double increment  = std::copysign(parameters.minimum_step_fraction *
-                                               std::abs(displacement_increment),
-                                             displacement_increment);
+      // The shortest platen step: the cracks run at a nearly fixed platen;
+      // in viscous loading the one the step error allows.
+      const double increment =
+        std::copysign((viscous_steps > 0 ? step_fraction :
+                                           parameters.minimum_step_fraction) *
+                        std::abs(displacement_increment),
+                      displacement_increment);
       // Beyond these the dashpots hold the interfaces rigid, or no longer
       // act.
       const double stiffest = 1e6 * parameters.relaxation_factor,
@@ -797,8 +829,12 @@ namespace grainczm
         softest,
         relaxation_factor *
           std::clamp(step.step_error / parameters.target_step_error, 0.5, 4.));
-      if (step.imbalance < parameters.relaxation_tolerance)
+      relaxation_ended = false;
+      if (viscous_steps > 0)
+        --viscous_steps;
+      else if (step.imbalance < parameters.relaxation_tolerance)
         {
+          relaxation_ended = true;
           notes << "relaxation ends: the dashpots carry " << step.imbalance
                 << " of the reactions; platen steps again\n";
           relaxation_factor = 0.;

@@ -77,6 +77,10 @@ namespace grainczm
       /// IMPL-EX: relaxation ends once the dashpots carry less than this
       /// fraction of the reactions (GrainModel::relaxation_imbalance()).
       double relaxation_tolerance = 1e-4;
+      /// IMPL-EX: relaxation steps that take the error-controlled platen
+      /// step after a platen step fails right after a relaxation (doubled
+      /// at each recurrence); 0: none [-].
+      unsigned int viscous_loading_steps = 20;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -177,6 +181,15 @@ namespace grainczm
        * that stay below it. Relaxation ends when the dashpots carry less
        * than Relaxation tolerance of the reactions: the state is then a
        * static equilibrium of the law alone.
+       *
+       * Viscous loading: where a platen step fails right after a
+       * relaxation ended (the state is in equilibrium, but a mechanism of
+       * sliding blocks leaves Newton no equilibrium a platen step further
+       * without the dashpots), the relaxation steps that follow take the
+       * error-controlled platen step, Relaxation steps with loading of
+       * them, twice as many at each recurrence; as the explicit solver
+       * moves its platen in the next stage when the cycling did not reach
+       * equilibrium.
        */
       PathStep
       relax(Model::VectorType   &u,
@@ -223,8 +236,15 @@ namespace grainczm
       double step_fraction = 1.;
       /// IMPL-EX: the relaxation factor in force (0: not relaxing), and
       /// that of the last accepted step (0: a platen step).
-      double       relaxation_factor  = 0.;
-      double       last_relaxation    = 0.;
+      double relaxation_factor = 0.;
+      double last_relaxation   = 0.;
+      /// IMPL-EX: a relaxation ended with the step before (no platen step
+      /// accepted since), and the relaxation steps left whose platen step
+      /// is the error-controlled one instead of the shortest (viscous
+      /// loading, see relax()), with the budget of the next such spell.
+      bool         relaxation_ended   = false;
+      unsigned int viscous_steps      = 0;
+      unsigned int viscous_budget     = 0;
       double       committed_reaction = 0.;
       double       peak_reaction      = 0.;
       unsigned int n_accepted         = 0;
