@@ -185,11 +185,11 @@ namespace grainczm
        * Viscous loading: where a platen step fails right after a
        * relaxation ended (the state is in equilibrium, but a mechanism of
        * sliding blocks leaves Newton no equilibrium a platen step further
-       * without the dashpots), the relaxation steps that follow take the
-       * error-controlled platen step, Relaxation steps with loading of
-       * them, twice as many at each recurrence; as the explicit solver
-       * moves its platen in the next stage when the cycling did not reach
-       * equilibrium.
+       * without the dashpots), the next `Relaxation steps with loading`
+       * relaxation steps take the error-controlled platen step instead of
+       * the shortest, twice as many at each recurrence before a platen
+       * step succeeds; as the explicit solver moves its platen on in the
+       * next stage when the cycling did not reach equilibrium.
        */
       PathStep
       relax(Model::VectorType   &u,
