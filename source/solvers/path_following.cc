@@ -691,14 +691,14 @@ namespace grainczm
             {
               step.constraint = Constraint::displacement;
               accept(u, trial, step);
-              relaxation_ended = false;
-              viscous_budget   = 0;
-              step.notes       = notes.str();
+              viscous_budget = 0;
+              step.notes     = notes.str();
               return step;
             }
           if (can_relax && (!failure.empty() || at_shortest))
             {
-              if (!failure.empty() && relaxation_ended &&
+              // (The last accepted step relaxed: a relaxation just ended.)
+              if (!failure.empty() && last_relaxation > 0 &&
                   parameters.viscous_loading_steps > 0)
                 {
                   // In equilibrium, and still no equilibrium one platen
@@ -829,12 +829,10 @@ namespace grainczm
         softest,
         relaxation_factor *
           std::clamp(step.step_error / parameters.target_step_error, 0.5, 4.));
-      relaxation_ended = false;
       if (viscous_steps > 0)
         --viscous_steps;
       else if (step.imbalance < parameters.relaxation_tolerance)
         {
-          relaxation_ended = true;
           notes << "relaxation ends: the dashpots carry " << step.imbalance
                 << " of the reactions; platen steps again\n";
           relaxation_factor = 0.;

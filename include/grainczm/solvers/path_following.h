@@ -238,11 +238,9 @@ namespace grainczm
       /// that of the last accepted step (0: a platen step).
       double relaxation_factor = 0.;
       double last_relaxation   = 0.;
-      /// IMPL-EX: a relaxation ended with the step before (no platen step
-      /// accepted since), and the relaxation steps left whose platen step
-      /// is the error-controlled one instead of the shortest (viscous
-      /// loading, see relax()), with the budget of the next such spell.
-      bool         relaxation_ended   = false;
+      /// IMPL-EX: the relaxation steps left whose platen step is the
+      /// error-controlled one instead of the shortest (viscous loading, see
+      /// relax()), with the budget of the next such spell.
       unsigned int viscous_steps      = 0;
       unsigned int viscous_budget     = 0;
       double       committed_reaction = 0.;
