@@ -47,6 +47,13 @@ set_tests_properties(cli.run_two_blocks PROPERTIES
   FIXTURES_REQUIRED two_blocks
   PASS_REGULAR_EXPRESSION "10 interface segments.*Done: 2 steps")
 
+# `materials` reads a suite file (which includes the material file and
+# overrides it): the recalibrated K_Ic = 4.18 / 4 of feldspar is printed.
+add_test(NAME cli.materials_of_suite
+  COMMAND grainczm materials ${CMAKE_SOURCE_DIR}/prm/lac_du_bonnet_recalibrated.prm)
+set_tests_properties(cli.materials_of_suite PROPERTIES
+  PASS_REGULAR_EXPRESSION "K-feldspar +42 +3 +2560 +69.8 +0.28 +1.045")
+
 add_test(NAME cli.help COMMAND grainczm --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "law +drive")
 

@@ -19,6 +19,10 @@ namespace grainczm
     {
       dealii::ParameterHandler prm;
       Materials::MaterialLibrary::declare_parameters(prm, file);
+      // A material file is usually included by a lab-test or suite file;
+      // either may be given here, and its other sections are read (and
+      // checked) but not used.
+      declare_run_sections(prm);
       file.parse(prm);
 
       Materials::MaterialLibrary materials;

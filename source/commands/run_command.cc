@@ -131,21 +131,6 @@ namespace grainczm
         }
       };
 
-      void
-      declare_all(ParameterHandler &prm)
-      {
-        Geometry::Specimen::declare_parameters(prm);
-        Geometry::TessellationParameters::declare_parameters(prm);
-        Mesh::MeshParameters::declare_parameters(prm);
-        declare_mesh_output_parameters(prm);
-        Model::ModelParameters::declare_parameters(prm);
-        Solvers::NewtonParameters::declare_parameters(prm);
-        Solvers::ExplicitParameters::declare_parameters(prm);
-        Solvers::PathFollowingParameters::declare_parameters(prm);
-        RunParameters::declare_parameters(prm);
-        // A suite file is a valid run file: each test's run.prm includes it.
-        Lab::SuiteParameters::declare_parameters(prm);
-      }
 
       /// Writes to the console and to log.txt, on process 0 only.
       class Log
@@ -185,10 +170,26 @@ namespace grainczm
     } // namespace
 
     void
+    declare_run_sections(ParameterHandler &prm)
+    {
+      Geometry::Specimen::declare_parameters(prm);
+      Geometry::TessellationParameters::declare_parameters(prm);
+      Mesh::MeshParameters::declare_parameters(prm);
+      declare_mesh_output_parameters(prm);
+      Model::ModelParameters::declare_parameters(prm);
+      Solvers::NewtonParameters::declare_parameters(prm);
+      Solvers::ExplicitParameters::declare_parameters(prm);
+      Solvers::PathFollowingParameters::declare_parameters(prm);
+      RunParameters::declare_parameters(prm);
+      // A suite file is a valid run file: each test's run.prm includes it.
+      Lab::SuiteParameters::declare_parameters(prm);
+    }
+
+    void
     declare_run_defaults(ParameterHandler &prm)
     {
       Materials::MaterialLibrary::declare_parameters(prm);
-      declare_all(prm);
+      declare_run_sections(prm);
     }
 
     void
@@ -196,7 +197,7 @@ namespace grainczm
     {
       ParameterHandler prm;
       Materials::MaterialLibrary::declare_parameters(prm, file);
-      declare_all(prm);
+      declare_run_sections(prm);
       file.parse(prm);
 
       Materials::MaterialLibrary materials;
@@ -378,6 +379,9 @@ namespace grainczm
                   << result.moving_steps << " + " << result.cycling_steps
                   << " cycles, unbalanced " << result.unbalanced_ratio
                   << (result.equilibrated ? "" : " (cycle limit reached)")
+                  // The wall time so far: what a stage costs, for a user
+                  // who plans a long run (the table stays deterministic).
+                  << "  [" << static_cast<long>(timer.wall_time()) << " s]"
                   << "\n";
               log.flush();
               if (run.output_every > 0 && stage % run.output_every == 0)

@@ -48,6 +48,11 @@ namespace grainczm
     void
     run_mesh(const ParameterFile &file);
 
+    /// Every section of a lab-test or suite file besides Materials (what
+    /// `run` reads; `materials` declares it too, so that it accepts any of
+    /// the project's prm files and still refuses a misspelled entry).
+    void
+    declare_run_sections(dealii::ParameterHandler &prm);
     void
     declare_run_defaults(dealii::ParameterHandler &prm);
     void
