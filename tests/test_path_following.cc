@@ -559,6 +559,45 @@ namespace
 
 // The direct solver analyses the pattern once and factorizes the values of
 // each call: new values give the new solution, a new pattern a new analysis.
+// The bookkeeping of viscous loading: a spell of 20 loading relaxation
+// steps, 40 if it recurs before a platen step succeeds, 80 next, and 20
+// again after an accepted platen step; none with 0. (The physics it serves,
+// blocks that slide under dead-load confinement, needs a grain specimen of
+// minutes: prm/benchmarks/implicit_biaxial_10MPa_quick.prm.)
+TEST(ViscousLoading, SpellsDoubleUntilAPlatenStepSucceeds)
+{
+  using grainczm::Solvers::ViscousLoading;
+  const auto steps_of_spell = [](ViscousLoading &spells) {
+    unsigned int n = 0;
+    while (spells.loading())
+      {
+        EXPECT_TRUE(spells.relaxation_step_accepted());
+        ++n;
+      }
+    // After the spell a relaxation step is an ordinary one.
+    EXPECT_FALSE(spells.relaxation_step_accepted());
+    return n;
+  };
+
+  ViscousLoading spells(20);
+  EXPECT_FALSE(spells.loading());
+  EXPECT_EQ(spells.start_spell(), 20u);
+  EXPECT_EQ(steps_of_spell(spells), 20u);
+  EXPECT_EQ(spells.start_spell(), 40u);
+  EXPECT_EQ(steps_of_spell(spells), 40u);
+  EXPECT_EQ(spells.start_spell(), 80u);
+  EXPECT_EQ(steps_of_spell(spells), 80u);
+  spells.platen_step_accepted();
+  EXPECT_EQ(spells.start_spell(), 20u);
+  EXPECT_EQ(steps_of_spell(spells), 20u);
+
+  ViscousLoading never(0);
+  EXPECT_EQ(never.start_spell(), 0u);
+  EXPECT_FALSE(never.loading());
+  EXPECT_FALSE(never.relaxation_step_accepted());
+  EXPECT_EQ(never.start_spell(), 0u);
+}
+
 TEST(DirectSolver, KeepsItsAnalysisWhileThePatternStays)
 {
   for (const std::string package : {"Amesos_Mumps", "Amesos_Klu"})

@@ -240,6 +240,7 @@ namespace grainczm
         , lambda(model.platen_shortening())
         , arc_length(parameters.arc_length)
         , last_increment(model.create_vector())
+        , viscous_loading(parameters.viscous_loading_steps)
     {
       if (parameters.initial_dissipation > 0)
         start_dissipation_control(parameters.initial_dissipation);
@@ -691,28 +692,23 @@ namespace grainczm
             {
               step.constraint = Constraint::displacement;
               accept(u, trial, step);
-              viscous_budget = 0;
-              step.notes     = notes.str();
+              viscous_loading.platen_step_accepted();
+              step.notes = notes.str();
               return step;
             }
           if (can_relax && (!failure.empty() || at_shortest))
             {
-              // (The last accepted step relaxed: a relaxation just ended.)
-              if (!failure.empty() && last_relaxation > 0 &&
-                  parameters.viscous_loading_steps > 0)
-                {
-                  // In equilibrium, and still no equilibrium one platen
-                  // step on: load with the dashpots for a while.
-                  viscous_budget = viscous_budget == 0 ?
-                                     parameters.viscous_loading_steps :
-                                     2 * viscous_budget;
-                  viscous_steps  = viscous_budget;
+              // A relaxation just ended (the last accepted step relaxed) in
+              // equilibrium, and there is none one platen step on: load
+              // with the dashpots for a while.
+              if (!failure.empty() && last_relaxation > 0)
+                if (const unsigned int spell = viscous_loading.start_spell();
+                    spell > 0)
                   notes << "IMPL-EX: a platen step fails right after a "
                            "relaxation; viscous loading: the next "
-                        << viscous_steps
+                        << spell
                         << " relaxation steps take the error-controlled "
                            "platen step\n";
-                }
               // No equilibrium near (a mechanism), or cracks that run at a
               // fixed platen: relaxation steps, as the explicit solver
               // cycles with the platen stopped.
@@ -765,8 +761,9 @@ namespace grainczm
       // The shortest platen step: the cracks run at a nearly fixed platen;
       // in viscous loading the one the step error allows.
       const double increment =
-        std::copysign((viscous_steps > 0 ? step_fraction :
-                                           parameters.minimum_step_fraction) *
+        std::copysign((viscous_loading.loading() ?
+                         step_fraction :
+                         parameters.minimum_step_fraction) *
                         std::abs(displacement_increment),
                       displacement_increment);
       // Beyond these the dashpots hold the interfaces rigid, or no longer
@@ -829,9 +826,9 @@ namespace grainczm
         softest,
         relaxation_factor *
           std::clamp(step.step_error / parameters.target_step_error, 0.5, 4.));
-      if (viscous_steps > 0)
-        --viscous_steps;
-      else if (step.imbalance < parameters.relaxation_tolerance)
+      // (A relaxation step of a viscous-loading spell never ends it.)
+      if (!viscous_loading.relaxation_step_accepted() &&
+          step.imbalance < parameters.relaxation_tolerance)
         {
           notes << "relaxation ends: the dashpots carry " << step.imbalance
                 << " of the reactions; platen steps again\n";

@@ -6,6 +6,7 @@
 
 #include <grainczm/model/grain_model.h>
 #include <grainczm/solvers/newton.h>
+#include <grainczm/solvers/viscous_loading.h>
 
 #include <sstream>
 #include <string>
@@ -238,14 +239,12 @@ namespace grainczm
       /// that of the last accepted step (0: a platen step).
       double relaxation_factor = 0.;
       double last_relaxation   = 0.;
-      /// IMPL-EX: the relaxation steps left whose platen step is the
-      /// error-controlled one instead of the shortest (viscous loading, see
-      /// relax()), with the budget of the next such spell.
-      unsigned int viscous_steps      = 0;
-      unsigned int viscous_budget     = 0;
-      double       committed_reaction = 0.;
-      double       peak_reaction      = 0.;
-      unsigned int n_accepted         = 0;
+      /// IMPL-EX: the spells of relaxation steps whose platen step is the
+      /// error-controlled one instead of the shortest (see relax()).
+      ViscousLoading viscous_loading;
+      double         committed_reaction = 0.;
+      double         peak_reaction      = 0.;
+      unsigned int   n_accepted         = 0;
     };
   } // namespace Solvers
 } // namespace grainczm
