@@ -130,14 +130,16 @@ namespace grainczm
                         "the reactions [-].");
       prm.declare_entry(
         "Relaxation steps with loading",
-        "20",
+        "0",
         Patterns::Integer(0),
         "impl-ex: where a platen step fails right after a relaxation ended "
         "(in equilibrium, yet none a platen step further: blocks that slide "
         "on broken boundaries), this many relaxation steps take the "
         "error-controlled platen step instead of the shortest (viscous "
         "loading), twice as many each time it recurs before a platen step "
-        "succeeds. 0: never; such a run stops there [-].");
+        "succeeds. 0 (the default): never; such a run stops there. "
+        "Experimental: the dashpots then carry the platen on with a viscous "
+        "overstress that grows with the step (doc/path_following.md) [-].");
       prm.leave_subsection();
     }
 

@@ -80,8 +80,9 @@ namespace grainczm
       double relaxation_tolerance = 1e-4;
       /// IMPL-EX: relaxation steps that take the error-controlled platen
       /// step after a platen step fails right after a relaxation (doubled
-      /// at each recurrence); 0: none [-].
-      unsigned int viscous_loading_steps = 20;
+      /// at each recurrence); 0 (the default): none. Experimental: it
+      /// loads with a viscous overstress (doc/path_following.md) [-].
+      unsigned int viscous_loading_steps = 0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
