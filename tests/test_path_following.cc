@@ -494,6 +494,11 @@ TEST(PathFollowing, BadParametersAreNamed)
                     "impl-ex\n set Relaxation tolerance = 0\nend\n")
               .find("Relaxation tolerance"),
             std::string::npos);
+  EXPECT_NE(message("subsection Path following\n set Damage integration = "
+                    "impl-ex\n set Relaxation steps with loading = 20\n set "
+                    "Viscous loading imbalance = 1\nend\n")
+              .find("Viscous loading imbalance"),
+            std::string::npos);
   EXPECT_EQ(message("subsection Path following\n set Damage integration = "
                     "impl-ex\n set Relaxation factor = 0\n set Relaxation "
                     "tolerance = 0\nend\n"),
@@ -557,30 +562,28 @@ namespace
   }
 } // namespace
 
-// The direct solver analyses the pattern once and factorizes the values of
-// each call: new values give the new solution, a new pattern a new analysis.
-// The bookkeeping of viscous loading: a spell of 20 loading relaxation
-// steps, 40 if it recurs before a platen step succeeds, 80 next, and 20
-// again after an accepted platen step; none with 0. (The physics it serves,
-// blocks that slide under dead-load confinement, needs a grain specimen of
-// minutes: prm/benchmarks/implicit_biaxial_10MPa_quick.prm.)
+// The bookkeeping of viscous loading: a spell of 20 platen-moving
+// relaxation steps, 40 if it recurs before a platen step succeeds, 80 next,
+// and 20 again after an accepted platen step; none with 0. (The physics it
+// serves, blocks that slide under dead-load confinement, needs a grain
+// specimen of minutes: prm/studies/implicit_biaxial_10MPa_0.4mm.prm.)
 TEST(ViscousLoading, SpellsDoubleUntilAPlatenStepSucceeds)
 {
   using grainczm::Solvers::ViscousLoading;
   const auto steps_of_spell = [](ViscousLoading &spells) {
     unsigned int n = 0;
-    while (spells.loading())
+    while (spells.loading(0.))
       {
-        EXPECT_TRUE(spells.relaxation_step_accepted());
+        spells.relaxation_step_accepted(true);
         ++n;
       }
     // After the spell a relaxation step is an ordinary one.
-    EXPECT_FALSE(spells.relaxation_step_accepted());
+    EXPECT_FALSE(spells.in_spell());
     return n;
   };
 
-  ViscousLoading spells(20);
-  EXPECT_FALSE(spells.loading());
+  ViscousLoading spells(20, 1e-3);
+  EXPECT_FALSE(spells.loading(0.));
   EXPECT_EQ(spells.start_spell(), 20u);
   EXPECT_EQ(steps_of_spell(spells), 20u);
   EXPECT_EQ(spells.start_spell(), 40u);
@@ -591,13 +594,54 @@ TEST(ViscousLoading, SpellsDoubleUntilAPlatenStepSucceeds)
   EXPECT_EQ(spells.start_spell(), 20u);
   EXPECT_EQ(steps_of_spell(spells), 20u);
 
-  ViscousLoading never(0);
+  ViscousLoading never(0, 1e-3);
   EXPECT_EQ(never.start_spell(), 0u);
-  EXPECT_FALSE(never.loading());
-  EXPECT_FALSE(never.relaxation_step_accepted());
+  EXPECT_FALSE(never.loading(0.));
+  EXPECT_FALSE(never.in_spell());
   EXPECT_EQ(never.start_spell(), 0u);
 }
 
+// The bound that keeps viscous loading from overstressing: the platen
+// waits while the dashpots carry more than the bound (those steps do not
+// shorten the spell), and a platen step after which they carry more than
+// twice it is redone shorter by bound / imbalance within [0.1, 0.5], never
+// below the shortest step. With no bound (0) every spell step loads.
+TEST(ViscousLoading, ThePlatenWaitsWhileTheDashpotsCarryMoreThanTheBound)
+{
+  using grainczm::Solvers::ViscousLoading;
+  ViscousLoading spells(3, 1e-3);
+  spells.start_spell();
+  EXPECT_TRUE(spells.loading(1e-3));
+  EXPECT_FALSE(spells.loading(1.1e-3));
+  // Ten waiting steps leave the spell as long as it was.
+  for (unsigned int i = 0; i < 10; ++i)
+    spells.relaxation_step_accepted(false);
+  EXPECT_TRUE(spells.in_spell());
+  for (unsigned int i = 0; i < 3; ++i)
+    {
+      EXPECT_TRUE(spells.loading(5e-4));
+      spells.relaxation_step_accepted(true);
+    }
+  EXPECT_FALSE(spells.in_spell());
+  EXPECT_FALSE(spells.loading(0.));
+
+  // Redo rule: within twice the bound the step stands.
+  EXPECT_EQ(spells.shorter_step(1e-6, 2e-3, 4e-9), 0.);
+  EXPECT_DOUBLE_EQ(spells.shorter_step(1e-6, 4e-3, 4e-9), 0.25e-6);
+  EXPECT_DOUBLE_EQ(spells.shorter_step(1e-6, 2.5e-3, 4e-9), 0.4e-6);
+  EXPECT_DOUBLE_EQ(spells.shorter_step(1e-6, 1., 4e-9), 1e-7);
+  EXPECT_DOUBLE_EQ(spells.shorter_step(1e-8, 1., 4e-9), 4e-9);
+  // The shortest step is never redone.
+  EXPECT_EQ(spells.shorter_step(4e-9, 1., 4e-9), 0.);
+
+  ViscousLoading unbounded(3, 0.);
+  unbounded.start_spell();
+  EXPECT_TRUE(unbounded.loading(0.5));
+  EXPECT_EQ(unbounded.shorter_step(1e-6, 0.5, 4e-9), 0.);
+}
+
+// The direct solver analyses the pattern once and factorizes the values of
+// each call: new values give the new solution, a new pattern a new analysis.
 TEST(DirectSolver, KeepsItsAnalysisWhileThePatternStays)
 {
   for (const std::string package : {"Amesos_Mumps", "Amesos_Klu"})

@@ -140,6 +140,17 @@ namespace grainczm
         "succeeds. 0 (the default): never; such a run stops there. "
         "Experimental: the dashpots then carry the platen on with a viscous "
         "overstress that grows with the step (doc/path_following.md) [-].");
+      prm.declare_entry(
+        "Viscous loading imbalance",
+        "1e-3",
+        Patterns::Double(0),
+        "impl-ex, viscous loading: a step of a spell moves the platen by the "
+        "error-controlled step only while the dashpots carry less than this "
+        "fraction of the reactions (and is redone shorter where they carry "
+        "more than twice it after it); otherwise the platen waits, the "
+        "shortest step, while the dashpots relax, as an explicit stage "
+        "cycles before the platen moves on. It bounds the viscous "
+        "overstress. 0: no bound [-].");
       prm.leave_subsection();
     }
 
@@ -171,6 +182,7 @@ namespace grainczm
       relaxation_factor     = prm.get_double("Relaxation factor");
       relaxation_tolerance  = prm.get_double("Relaxation tolerance");
       viscous_loading_steps = prm.get_integer("Relaxation steps with loading");
+      viscous_loading_imbalance = prm.get_double("Viscous loading imbalance");
       prm.leave_subsection();
       if (damage_integration == DamageIntegration::impl_ex)
         {
@@ -190,6 +202,9 @@ namespace grainczm
               !(relaxation_tolerance > 0 && relaxation_tolerance < 1))
             throw InputError("Path following/Relaxation tolerance must lie "
                              "in (0, 1).");
+          if (viscous_loading_steps > 0 && !(viscous_loading_imbalance < 1))
+            throw InputError("Path following/Viscous loading imbalance must "
+                             "lie in [0, 1) (0: no bound).");
         }
       if (!(constraint_tolerance > 0 && constraint_tolerance < 1))
         throw InputError(
@@ -242,7 +257,8 @@ namespace grainczm
         , lambda(model.platen_shortening())
         , arc_length(parameters.arc_length)
         , last_increment(model.create_vector())
-        , viscous_loading(parameters.viscous_loading_steps)
+        , viscous_loading(parameters.viscous_loading_steps,
+                          parameters.viscous_loading_imbalance)
     {
       if (parameters.initial_dissipation > 0)
         start_dissipation_control(parameters.initial_dissipation);
@@ -489,6 +505,7 @@ namespace grainczm
                        1.);
         }
       last_relaxation     = step.relaxation_factor;
+      last_imbalance      = step.imbalance;
       step.dissipation    = model.trial_dissipation_increment();
       step.energy_release = model.trial_energy_release();
       step.load_increment = model.platen_shortening() - lambda;
@@ -761,12 +778,17 @@ namespace grainczm
       PathStep          step;
       Model::VectorType trial = model.create_vector();
       // The shortest platen step: the cracks run at a nearly fixed platen;
-      // in viscous loading the one the step error allows.
-      const double increment =
-        std::copysign((viscous_loading.loading() ?
-                         step_fraction :
-                         parameters.minimum_step_fraction) *
-                        std::abs(displacement_increment),
+      // in viscous loading the one the step error allows, but only once the
+      // dashpots of the last step carry no more than the bound: a platen
+      // that moved on while they held the sliding boundaries reloaded the
+      // specimen almost elastically (529 MPa against an explicit peak of
+      // 361 MPa, doc/path_following.md).
+      const double shortest =
+        parameters.minimum_step_fraction * std::abs(displacement_increment);
+      const bool load = viscous_loading.loading(last_imbalance);
+      double     increment =
+        std::copysign(load ? step_fraction * std::abs(displacement_increment) :
+                             shortest,
                       displacement_increment);
       // Beyond these the dashpots hold the interfaces rigid, or no longer
       // act.
@@ -792,6 +814,23 @@ namespace grainczm
           const bool too_far =
             failure.empty() &&
             step.step_error > 2 * parameters.target_step_error;
+          // A loading step after which the dashpots carry more than twice
+          // the bound: shorter, with the same dashpots.
+          if (load && failure.empty() && !too_far)
+            if (const double imbalance = model.relaxation_imbalance(),
+                next = viscous_loading.shorter_step(std::abs(increment),
+                                                    imbalance,
+                                                    shortest);
+                next > 0.)
+              {
+                notes << "viscous loading: after a " << std::abs(increment)
+                      << " m platen step the dashpots carry " << imbalance
+                      << " of the reactions, more than twice Viscous "
+                         "loading imbalance; "
+                      << next << " m instead\n";
+                increment = std::copysign(next, increment);
+                continue;
+              }
           if (failure.empty() && (!too_far || relaxation_factor >= stiffest))
             break;
           if (relaxation_factor >= stiffest)
@@ -828,9 +867,12 @@ namespace grainczm
         softest,
         relaxation_factor *
           std::clamp(step.step_error / parameters.target_step_error, 0.5, 4.));
-      // (A relaxation step of a viscous-loading spell never ends it.)
-      if (!viscous_loading.relaxation_step_accepted() &&
-          step.imbalance < parameters.relaxation_tolerance)
+      // (A relaxation step of a viscous-loading spell never ends it; only
+      // those that moved the platen count towards the spell's length, so a
+      // spell whose platen waits for its dashpots still loads as far.)
+      const bool in_spell = viscous_loading.in_spell();
+      viscous_loading.relaxation_step_accepted(load);
+      if (!in_spell && step.imbalance < parameters.relaxation_tolerance)
         {
           notes << "relaxation ends: the dashpots carry " << step.imbalance
                 << " of the reactions; platen steps again\n";

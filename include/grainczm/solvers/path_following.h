@@ -83,6 +83,14 @@ namespace grainczm
       /// at each recurrence); 0 (the default): none. Experimental: it
       /// loads with a viscous overstress (doc/path_following.md) [-].
       unsigned int viscous_loading_steps = 0;
+      /// IMPL-EX, viscous loading: a step of a spell moves the platen by
+      /// the error-controlled step only while the dashpots carry less than
+      /// this fraction of the reactions, and is redone shorter where they
+      /// carry more than twice it afterwards; otherwise the platen waits
+      /// (the shortest step) while they relax, as an explicit stage cycles
+      /// before the platen moves on. 0: no bound (the overstressing rule
+      /// of 2026-12-14) [-].
+      double viscous_loading_imbalance = 1e-3;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -240,6 +248,9 @@ namespace grainczm
       /// that of the last accepted step (0: a platen step).
       double relaxation_factor = 0.;
       double last_relaxation   = 0.;
+      /// IMPL-EX: the dashpots' share of the reactions after the last
+      /// accepted step (GrainModel::relaxation_imbalance()).
+      double last_imbalance = 0.;
       /// IMPL-EX: the spells of relaxation steps whose platen step is the
       /// error-controlled one instead of the shortest (see relax()).
       ViscousLoading viscous_loading;
