@@ -130,16 +130,16 @@ namespace grainczm
                         "the reactions [-].");
       prm.declare_entry(
         "Relaxation steps with loading",
-        "0",
+        "20",
         Patterns::Integer(0),
         "impl-ex: where a platen step fails right after a relaxation ended "
         "(in equilibrium, yet none a platen step further: blocks that slide "
-        "on broken boundaries), this many relaxation steps take the "
-        "error-controlled platen step instead of the shortest (viscous "
-        "loading), twice as many each time it recurs before a platen step "
-        "succeeds. 0 (the default): never; such a run stops there. "
-        "Experimental: the dashpots then carry the platen on with a viscous "
-        "overstress that grows with the step (doc/path_following.md) [-].");
+        "on broken boundaries), this many relaxation steps move the platen "
+        "by the error-controlled step instead of the shortest (viscous "
+        "loading), as long as the dashpots carry at most Viscous loading "
+        "imbalance of the reactions; twice as many each time it recurs "
+        "before a platen step succeeds. 0: never; such a run stops there "
+        "(doc/path_following.md) [-].");
       prm.declare_entry(
         "Viscous loading imbalance",
         "1e-3",

@@ -80,9 +80,10 @@ namespace grainczm
       double relaxation_tolerance = 1e-4;
       /// IMPL-EX: relaxation steps that take the error-controlled platen
       /// step after a platen step fails right after a relaxation (doubled
-      /// at each recurrence); 0 (the default): none. Experimental: it
-      /// loads with a viscous overstress (doc/path_following.md) [-].
-      unsigned int viscous_loading_steps = 0;
+      /// at each recurrence), while the dashpots carry at most
+      /// viscous_loading_imbalance of the reactions; 0: none, the run stops
+      /// there (doc/path_following.md) [-].
+      unsigned int viscous_loading_steps = 20;
       /// IMPL-EX, viscous loading: a step of a spell moves the platen by
       /// the error-controlled step only while the dashpots carry less than
       /// this fraction of the reactions, and is redone shorter where they
@@ -199,7 +200,12 @@ namespace grainczm
        * relaxation steps take the error-controlled platen step instead of
        * the shortest, twice as many at each recurrence before a platen
        * step succeeds; as the explicit solver moves its platen on in the
-       * next stage when the cycling did not reach equilibrium.
+       * next stage when the cycling did not reach equilibrium. Within a
+       * spell the platen waits (the shortest step) while the dashpots
+       * carry more than Viscous loading imbalance of the reactions, and a
+       * loading step that leaves them more than twice it is redone shorter
+       * (ViscousLoading), so they never hold the sliding boundaries while
+       * the specimen is reloaded.
        */
       PathStep
       relax(Model::VectorType   &u,
