@@ -122,6 +122,17 @@ TEST(Lab, PeakOnlyWhenTheCurveFalls)
   EXPECT_TRUE(peak.found);
   EXPECT_EQ(peak.index, 2u);
   EXPECT_EQ(peak.stress, 4.);
+  EXPECT_FALSE(peak.recovering);
+  // Falls, then climbs back to 90 % or more and still rises at the end:
+  // a peak that may not be the strength (the quick 15 MPa test at 1 %:
+  // 381.4, 310.5, ..., 357.4, 363.7 MPa).
+  EXPECT_TRUE(find_peak({300., 381.4, 310.5, 357.4, 363.7}).recovering);
+  EXPECT_TRUE(find_peak({300., 381.4, 310.5, 357.4, 363.7}).found);
+  // Below 90 %, or falling at the end: a peak as before.
+  EXPECT_FALSE(find_peak({300., 381.4, 310.5, 330., 340.}).recovering);
+  EXPECT_FALSE(find_peak({300., 381.4, 310.5, 370., 365.}).recovering);
+  // No drop, no peak, nothing recovering.
+  EXPECT_FALSE(find_peak({1., 2., 3., 4.}).recovering);
 }
 
 TEST(Lab, TangentConstantsAtHalfThePeak)

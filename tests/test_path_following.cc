@@ -499,6 +499,11 @@ TEST(PathFollowing, BadParametersAreNamed)
                     "Viscous loading imbalance = 1\nend\n")
               .find("Viscous loading imbalance"),
             std::string::npos);
+  EXPECT_NE(message("subsection Path following\n set Damage integration = "
+                    "impl-ex\n set Load in every relaxation = true\n set "
+                    "Viscous loading imbalance = 0\nend\n")
+              .find("Load in every relaxation"),
+            std::string::npos);
   EXPECT_EQ(message("subsection Path following\n set Damage integration = "
                     "impl-ex\n set Relaxation factor = 0\n set Relaxation "
                     "tolerance = 0\nend\n"),
@@ -638,6 +643,20 @@ TEST(ViscousLoading, ThePlatenWaitsWhileTheDashpotsCarryMoreThanTheBound)
   unbounded.start_spell();
   EXPECT_TRUE(unbounded.loading(0.5));
   EXPECT_EQ(unbounded.shorter_step(1e-6, 0.5, 4e-9), 0.);
+
+  // Loading in every relaxation: outside spells too, but never in a
+  // relaxation's first step (it follows a platen step that failed), always
+  // under the bound, and never without one.
+  ViscousLoading every(20, 1e-3, true);
+  EXPECT_FALSE(every.in_spell());
+  EXPECT_FALSE(every.loading(0., false));
+  EXPECT_TRUE(every.loading(5e-4, true));
+  EXPECT_FALSE(every.loading(2e-3, true));
+  ViscousLoading every_unbounded(20, 0., true);
+  EXPECT_FALSE(every_unbounded.loading(0.5, true));
+  // Spells count as before.
+  EXPECT_EQ(every.start_spell(), 20u);
+  EXPECT_TRUE(every.loading(0., false));
 }
 
 // The direct solver analyses the pattern once and factorizes the values of

@@ -82,7 +82,9 @@ namespace grainczm
     }
 
     Peak
-    find_peak(const std::vector<double> &stress, const double drop_fraction)
+    find_peak(const std::vector<double> &stress,
+              const double               drop_fraction,
+              const double               recovery_fraction)
     {
       Peak peak{false, 0., 0};
       for (unsigned int i = 0; i < stress.size(); ++i)
@@ -94,6 +96,10 @@ namespace grainczm
       for (unsigned int i = peak.index + 1; i < stress.size(); ++i)
         if (stress[i] < (1 - drop_fraction) * peak.stress)
           peak.found = true;
+      const std::size_t n = stress.size();
+      peak.recovering     = peak.found && n >= 2 &&
+                        stress[n - 1] >= recovery_fraction * peak.stress &&
+                        stress[n - 1] > stress[n - 2];
       return peak;
     }
 

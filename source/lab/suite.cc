@@ -351,6 +351,7 @@ namespace grainczm
       result.test            = test;
       const Peak peak        = find_peak(curve.axial_stress);
       result.peak_found      = peak.found;
+      result.peak_recovering = peak.recovering;
       result.largest_stress  = peak.stress;
       result.peak_stress     = peak.stress;
       result.tensile_cracks  = curve.tensile_cracks.back();
@@ -644,6 +645,15 @@ namespace grainczm
             << ".\n";
       else
         out << "No Mohr–Coulomb fit: " << envelope_note << ".\n";
+      for (const auto &r : results)
+        if (r.peak_recovering)
+          out << "\n**" << r.test.name
+              << ": the peak may not be the strength.** After it the stress "
+                 "fell, then climbed back to at least 90 % of it and was "
+                 "still rising when the platen travel ended; the test may "
+                 "have more strength to show. Run it further (Suite/Final "
+                 "axial strain (%)) before reading this peak as a strength "
+                 "(doc/lab.md).\n";
       out << "\n## Cracks at the end of each test\n\nCracked (softening or "
              "broken) interface length by mode, and cracked points by "
              "interface type (Table 3's ids; mineral pairs in "
@@ -751,6 +761,8 @@ namespace grainczm
           out << "    {\"test\": \"" << r.test.name
               << "\", \"confining_stress_Pa\": " << r.test.confining_stress
               << ", \"peak_found\": " << (r.peak_found ? "true" : "false")
+              << ", \"peak_recovering\": "
+              << (r.peak_recovering ? "true" : "false")
               << ", \"peak_stress_Pa\": " << number(r.peak_stress, 9)
               << ", \"modulus_3d_Pa\": " << number(r.three_d.modulus, 9)
               << ", \"poisson_3d\": " << number(r.three_d.poisson, 9) << "}"

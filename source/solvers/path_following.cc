@@ -151,6 +151,16 @@ namespace grainczm
         "shortest step, while the dashpots relax, as an explicit stage "
         "cycles before the platen moves on. It bounds the viscous "
         "overstress. 0: no bound [-].");
+      prm.declare_entry(
+        "Load in every relaxation",
+        "false",
+        Patterns::Bool(),
+        "impl-ex: the platen moves on by the error-controlled step, under "
+        "Viscous loading imbalance, in every relaxation step after a "
+        "relaxation's first, not only in viscous-loading spells: on large "
+        "specimens, where some crack runs all the time, a relaxation at the "
+        "shortest step hardly ends. Needs Viscous loading imbalance > 0. "
+        "Experimental (doc/path_following.md).");
       prm.leave_subsection();
     }
 
@@ -183,6 +193,7 @@ namespace grainczm
       relaxation_tolerance  = prm.get_double("Relaxation tolerance");
       viscous_loading_steps = prm.get_integer("Relaxation steps with loading");
       viscous_loading_imbalance = prm.get_double("Viscous loading imbalance");
+      load_in_every_relaxation  = prm.get_bool("Load in every relaxation");
       prm.leave_subsection();
       if (damage_integration == DamageIntegration::impl_ex)
         {
@@ -205,6 +216,12 @@ namespace grainczm
           if (viscous_loading_steps > 0 && !(viscous_loading_imbalance < 1))
             throw InputError("Path following/Viscous loading imbalance must "
                              "lie in [0, 1) (0: no bound).");
+          if (load_in_every_relaxation &&
+              !(viscous_loading_imbalance > 0 && viscous_loading_imbalance < 1))
+            throw InputError(
+              "Path following/Load in every relaxation = true needs Viscous "
+              "loading imbalance in (0, 1): unbounded, the dashpots would "
+              "carry the specimen (doc/path_following.md).");
         }
       if (!(constraint_tolerance > 0 && constraint_tolerance < 1))
         throw InputError(
@@ -258,7 +275,8 @@ namespace grainczm
         , arc_length(parameters.arc_length)
         , last_increment(model.create_vector())
         , viscous_loading(parameters.viscous_loading_steps,
-                          parameters.viscous_loading_imbalance)
+                          parameters.viscous_loading_imbalance,
+                          parameters.load_in_every_relaxation)
     {
       if (parameters.initial_dissipation > 0)
         start_dissipation_control(parameters.initial_dissipation);
@@ -785,8 +803,9 @@ namespace grainczm
       // 361 MPa, doc/path_following.md).
       const double shortest =
         parameters.minimum_step_fraction * std::abs(displacement_increment);
-      const bool load = viscous_loading.loading(last_imbalance);
-      double     increment =
+      const bool load =
+        viscous_loading.loading(last_imbalance, last_relaxation > 0);
+      double increment =
         std::copysign(load ? step_fraction * std::abs(displacement_increment) :
                              shortest,
                       displacement_increment);

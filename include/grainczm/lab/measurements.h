@@ -67,6 +67,11 @@ namespace grainczm
       bool         found; ///< the stress falls after it
       double       stress;
       unsigned int index;
+      /// The curve falls after the peak but climbs back to at least
+      /// recovery_fraction of it, still rising at its end: the test may
+      /// end before its strength (the quick 15 MPa test: 381.4 MPa, then
+      /// 310, then 363.7 and rising at 1 %; 505.2 MPa at 1.4 %).
+      bool recovering = false;
     };
 
     /// The largest stress, found = true if the curve then falls by more
@@ -74,7 +79,8 @@ namespace grainczm
     /// flat when the test ended, and the largest value is no peak).
     Peak
     find_peak(const std::vector<double> &stress,
-              const double               drop_fraction = 0.05);
+              const double               drop_fraction     = 0.05,
+              const double               recovery_fraction = 0.9);
 
     /// Apparent elastic constants of the specimen as measured.
     struct ElasticConstants

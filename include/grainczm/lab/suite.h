@@ -79,9 +79,12 @@ namespace grainczm
     {
       TestSpecification test;
       bool              peak_found = false;
-      double            peak_stress; ///< axial (sigma_1) or 2P/(pi D) [Pa]
-      double            largest_stress;
-      ElasticConstants  apparent{0, 0}, three_d{0, 0};
+      /// After the peak the curve climbed back towards it and was still
+      /// rising at the end (Lab::Peak::recovering).
+      bool             peak_recovering = false;
+      double           peak_stress; ///< axial (sigma_1) or 2P/(pi D) [Pa]
+      double           largest_stress;
+      ElasticConstants apparent{0, 0}, three_d{0, 0};
       /// The same from the gauge points (has_gauges: recorded).
       bool                  has_gauges = false;
       ElasticConstants      gauge_apparent{0, 0}, gauge_three_d{0, 0};

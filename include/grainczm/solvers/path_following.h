@@ -92,6 +92,10 @@ namespace grainczm
       /// before the platen moves on. 0: no bound (the overstressing rule
       /// of 2026-12-14) [-].
       double viscous_loading_imbalance = 1e-3;
+      /// IMPL-EX: the platen moves on under that bound in every relaxation
+      /// step after a relaxation's first, not only in spells
+      /// (experimental; doc/path_following.md).
+      bool load_in_every_relaxation = false;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
