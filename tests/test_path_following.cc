@@ -504,6 +504,10 @@ TEST(PathFollowing, BadParametersAreNamed)
                     "Viscous loading imbalance = 0\nend\n")
               .find("Load in every relaxation"),
             std::string::npos);
+  EXPECT_NE(message("subsection Path following\n set Damage integration = "
+                    "impl-ex\n set Relaxation step error = 2\nend\n")
+              .find("Relaxation step error"),
+            std::string::npos);
   EXPECT_EQ(message("subsection Path following\n set Damage integration = "
                     "impl-ex\n set Relaxation factor = 0\n set Relaxation "
                     "tolerance = 0\nend\n"),

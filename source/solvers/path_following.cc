@@ -152,6 +152,15 @@ namespace grainczm
         "cycles before the platen moves on. It bounds the viscous "
         "overstress. 0: no bound [-].");
       prm.declare_entry(
+        "Relaxation step error",
+        "0",
+        Patterns::Double(0),
+        "impl-ex: the step error a relaxation step may make before its "
+        "dashpots stiffen (the relaxation's own Target step error); larger, "
+        "a crack run is relaxed in fewer, coarser steps and still ends in "
+        "an equilibrium to Relaxation tolerance. 0: Target step error. "
+        "Experimental (doc/path_following.md) [-].");
+      prm.declare_entry(
         "Load in every relaxation",
         "false",
         Patterns::Bool(),
@@ -194,6 +203,7 @@ namespace grainczm
       viscous_loading_steps = prm.get_integer("Relaxation steps with loading");
       viscous_loading_imbalance = prm.get_double("Viscous loading imbalance");
       load_in_every_relaxation  = prm.get_bool("Load in every relaxation");
+      relaxation_step_error     = prm.get_double("Relaxation step error");
       prm.leave_subsection();
       if (damage_integration == DamageIntegration::impl_ex)
         {
@@ -216,6 +226,9 @@ namespace grainczm
           if (viscous_loading_steps > 0 && !(viscous_loading_imbalance < 1))
             throw InputError("Path following/Viscous loading imbalance must "
                              "lie in [0, 1) (0: no bound).");
+          if (!(relaxation_step_error <= 1))
+            throw InputError("Path following/Relaxation step error must lie "
+                             "in [0, 1] (0: Target step error).");
           if (load_in_every_relaxation &&
               !(viscous_loading_imbalance > 0 && viscous_loading_imbalance < 1))
             throw InputError(
@@ -805,7 +818,12 @@ namespace grainczm
         parameters.minimum_step_fraction * std::abs(displacement_increment);
       const bool load =
         viscous_loading.loading(last_imbalance, last_relaxation > 0);
-      double increment =
+      // The step error a relaxation step may make (Relaxation step error;
+      // 0: Target step error).
+      const double target = parameters.relaxation_step_error > 0 ?
+                              parameters.relaxation_step_error :
+                              parameters.target_step_error;
+      double       increment =
         std::copysign(load ? step_fraction * std::abs(displacement_increment) :
                              shortest,
                       displacement_increment);
@@ -830,9 +848,7 @@ namespace grainczm
                                  std::min(2.,
                                           last_relaxation / relaxation_factor) :
                                  0.);
-          const bool too_far =
-            failure.empty() &&
-            step.step_error > 2 * parameters.target_step_error;
+          const bool too_far = failure.empty() && step.step_error > 2 * target;
           // A loading step after which the dashpots carry more than twice
           // the bound: shorter, with the same dashpots.
           if (load && failure.empty() && !too_far)
@@ -862,9 +878,7 @@ namespace grainczm
               return step;
             }
           const double growth =
-            too_far ?
-              std::max(2., step.step_error / parameters.target_step_error) :
-              4.;
+            too_far ? std::max(2., step.step_error / target) : 4.;
           notes << "relaxation: "
                 << (too_far ?
                       "the step errs by " + std::to_string(step.step_error) :
@@ -882,10 +896,10 @@ namespace grainczm
       // move further per step, and the relaxation ends sooner.
       // (At most halved: softer by more, the next step's extrapolation,
       // in proportion, errs too much and is redone.)
-      relaxation_factor = std::max(
-        softest,
-        relaxation_factor *
-          std::clamp(step.step_error / parameters.target_step_error, 0.5, 4.));
+      relaxation_factor =
+        std::max(softest,
+                 relaxation_factor *
+                   std::clamp(step.step_error / target, 0.5, 4.));
       // (A relaxation step of a viscous-loading spell never ends it; only
       // those that moved the platen count towards the spell's length, so a
       // spell whose platen waits for its dashpots still loads as far.)

@@ -96,6 +96,9 @@ namespace grainczm
       /// step after a relaxation's first, not only in spells
       /// (experimental; doc/path_following.md).
       bool load_in_every_relaxation = false;
+      /// IMPL-EX: the step error of relaxation steps (0: Target step
+      /// error; experimental, doc/path_following.md) [-].
+      double relaxation_step_error = 0.;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
