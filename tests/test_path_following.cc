@@ -486,28 +486,26 @@ TEST(PathFollowing, BadParametersAreNamed)
                     "automatic\n set Damage integration = impl-ex\nend\n")
               .find("Damage integration = impl-ex needs Constraint"),
             std::string::npos);
-  EXPECT_NE(message("subsection Path following\n set Damage integration = "
-                    "impl-ex\n set Target step error = 0\nend\n")
-              .find("Target step error"),
-            std::string::npos);
-  EXPECT_NE(message("subsection Path following\n set Damage integration = "
-                    "impl-ex\n set Relaxation tolerance = 0\nend\n")
-              .find("Relaxation tolerance"),
-            std::string::npos);
-  EXPECT_NE(message("subsection Path following\n set Damage integration = "
-                    "impl-ex\n set Relaxation steps with loading = 20\n set "
-                    "Viscous loading imbalance = 1\nend\n")
-              .find("Viscous loading imbalance"),
-            std::string::npos);
-  EXPECT_NE(message("subsection Path following\n set Damage integration = "
-                    "impl-ex\n set Load in every relaxation = true\n set "
-                    "Viscous loading imbalance = 0\nend\n")
-              .find("Load in every relaxation"),
-            std::string::npos);
-  EXPECT_NE(message("subsection Path following\n set Damage integration = "
-                    "impl-ex\n set Relaxation step error = 2\nend\n")
-              .find("Relaxation step error"),
-            std::string::npos);
+  // IMPL-EX entries, each refused with its name in the message.
+  const auto impl_ex_message_names = [&](const std::string &entries,
+                                         const std::string &name) {
+    return message("subsection Path following\n set Damage integration = "
+                   "impl-ex\n" +
+                   entries + "end\n")
+             .find(name) != std::string::npos;
+  };
+  EXPECT_TRUE(
+    impl_ex_message_names(" set Target step error = 0\n", "Target step error"));
+  EXPECT_TRUE(impl_ex_message_names(" set Relaxation tolerance = 0\n",
+                                    "Relaxation tolerance"));
+  EXPECT_TRUE(impl_ex_message_names(" set Relaxation steps with loading = "
+                                    "20\n set Viscous loading imbalance = 1\n",
+                                    "Viscous loading imbalance"));
+  EXPECT_TRUE(impl_ex_message_names(" set Load in every relaxation = true\n "
+                                    "set Viscous loading imbalance = 0\n",
+                                    "Load in every relaxation"));
+  EXPECT_TRUE(impl_ex_message_names(" set Relaxation step error = 2\n",
+                                    "Relaxation step error"));
   EXPECT_EQ(message("subsection Path following\n set Damage integration = "
                     "impl-ex\n set Relaxation factor = 0\n set Relaxation "
                     "tolerance = 0\nend\n"),
