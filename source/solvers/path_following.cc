@@ -145,7 +145,7 @@ namespace grainczm
         "1e-3",
         Patterns::Double(0),
         "impl-ex, viscous loading: a step of a spell moves the platen by the "
-        "error-controlled step only while the dashpots carry less than this "
+        "error-controlled step only while the dashpots carry at most this "
         "fraction of the reactions (and is redone shorter where they carry "
         "more than twice it after it); otherwise the platen waits, the "
         "shortest step, while the dashpots relax, as an explicit stage "

@@ -85,7 +85,7 @@ namespace grainczm
       /// there (doc/path_following.md) [-].
       unsigned int viscous_loading_steps = 20;
       /// IMPL-EX, viscous loading: a step of a spell moves the platen by
-      /// the error-controlled step only while the dashpots carry less than
+      /// the error-controlled step only while the dashpots carry at most
       /// this fraction of the reactions, and is redone shorter where they
       /// carry more than twice it afterwards; otherwise the platen waits
       /// (the shortest step) while they relax, as an explicit stage cycles
@@ -211,8 +211,8 @@ namespace grainczm
        * spell the platen waits (the shortest step) while the dashpots
        * carry more than Viscous loading imbalance of the reactions, and a
        * loading step that leaves them more than twice it is redone shorter
-       * (ViscousLoading), so they never hold the sliding boundaries while
-       * the specimen is reloaded.
+       * (ViscousLoading), so that the dashpots carry little of the load
+       * while the specimen is reloaded.
        */
       PathStep
       relax(Model::VectorType   &u,
