@@ -239,3 +239,17 @@ grainczm_expect_error(suite_one_confinement "two or more confining stresses"
   suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_one_confinement.prm)
 grainczm_expect_error(suite_no_realization "Number of realizations = 0"
   suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_no_realization.prm)
+
+# A long explicit run stopped (Run/Maximum steps, or killed) and resumed
+# from its checkpoint (Run/Resume) gives the same stages bit for bit as one
+# run on the same processes; a checkpoint of other parameters, another
+# process count or a damaged file is refused with a named message.
+add_test(NAME cli.resume_same_stages
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_resume.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.resume_same_stages PROPERTIES
+  PASS_REGULAR_EXPRESSION "resumed run identical to the straight one: 7 lines"
+  PROCESSORS 2 RESOURCE_LOCK output/test_resume)
+grainczm_expect_error(resume_implicit "Run/Resume = true needs Run/Solver = explicit"
+  run ${CMAKE_SOURCE_DIR}/tests/cli/run_resume_implicit.prm)

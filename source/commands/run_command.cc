@@ -13,6 +13,7 @@
 #include <grainczm/mesh/grain_mesh_reader.h>
 #include <grainczm/model/grain_model.h>
 #include <grainczm/model/partition.h>
+#include <grainczm/output/checkpoint.h>
 #include <grainczm/output/snapshots.h>
 #include <grainczm/output/statistics_table.h>
 #include <grainczm/solvers/explicit_dynamics.h>
@@ -48,6 +49,8 @@ namespace grainczm
         double       stop_fraction; ///< of the peak stress; 0: never
         std::string  output_directory;
         unsigned int output_every;
+        unsigned int checkpoint_every; ///< explicit stages; 0: never
+        bool         resume;
 
         static void
         declare_parameters(ParameterHandler &prm)
@@ -86,7 +89,9 @@ namespace grainczm
                             Patterns::Integer(0),
                             "Implicit: accepted steps after which the run "
                             "stops (path following can take many more than "
-                            "Number of steps); 0: ten times Number of steps.");
+                            "Number of steps); explicit: stages after which "
+                            "the run stops, to be resumed later (Resume); 0: "
+                            "ten times Number of steps.");
           prm.declare_entry("Stop at fraction of peak stress",
                             "0",
                             Patterns::Double(0, 1),
@@ -101,6 +106,25 @@ namespace grainczm
             "Write solution-NNNN.vtu and interfaces-NNNN.vtu "
             "(with .pvd series) every this many accepted "
             "steps, and after the last; 0: after the last only.");
+          prm.declare_entry(
+            "Checkpoint every (stages)",
+            "1",
+            Patterns::Integer(0),
+            "Explicit solver: write what a resumed run needs (the model's and "
+            "the solver's state, the statistics so far) into <Output "
+            "directory>/checkpoint every this many stages and at the end; a "
+            "new checkpoint replaces the old one only once it is whole. 0: "
+            "never. The implicit solver writes none.");
+          prm.declare_entry(
+            "Resume",
+            "false",
+            Patterns::Bool(),
+            "Explicit solver: continue the run whose checkpoint is in Output "
+            "directory instead of starting anew; statistics, log and "
+            "snapshots go on where it stopped, and the stages come out as "
+            "they would have in one run. Every parameter but Run/Maximum "
+            "steps, Run/Checkpoint every (stages) and Run/Resume must be "
+            "the checkpoint's, and so must the number of MPI processes.");
           prm.declare_entry("Output directory",
                             "output/run",
                             Patterns::DirectoryName(),
@@ -123,7 +147,13 @@ namespace grainczm
           stop_fraction    = prm.get_double("Stop at fraction of peak stress");
           output_directory = prm.get("Output directory");
           output_every     = prm.get_integer("Snapshot every (steps)");
+          checkpoint_every = prm.get_integer("Checkpoint every (stages)");
+          resume           = prm.get_bool("Resume");
           prm.leave_subsection();
+          if (resume && !explicit_solver)
+            throw InputError(
+              "Run/Resume = true needs Run/Solver = explicit: the implicit "
+              "solver writes no checkpoint.");
           if (final_shortening == 0.)
             throw InputError(
               "Run/Final platen displacement (mm) must not be 0: "
@@ -136,11 +166,13 @@ namespace grainczm
       class Log
       {
       public:
-        Log(const std::filesystem::path &file, const bool active)
+        Log(const std::filesystem::path &file,
+            const bool                   active,
+            const bool                   append = false)
             : active(active)
         {
           if (active)
-            this->file.open(file);
+            this->file.open(file, append ? std::ios::app : std::ios::out);
         }
         template <typename T>
         Log &
@@ -167,6 +199,81 @@ namespace grainczm
         bool          active;
         std::ofstream file;
       };
+
+      /**
+       * The resolved parameters that decide a run's path, as text: those a
+       * resumed run may change (where it stops, how often it checkpoints,
+       * the resume switch, where the folder is) set to fixed values.
+       */
+      std::string
+      run_path_text(ParameterHandler &prm)
+      {
+        const std::vector<std::pair<std::string, std::string>> free = {
+          {"Maximum steps", "0"},
+          {"Checkpoint every (stages)", "0"},
+          {"Resume", "false"},
+          {"Output directory", "."}};
+        prm.enter_subsection("Run");
+        std::vector<std::string> kept;
+        for (const auto &[name, value] : free)
+          {
+            kept.push_back(prm.get(name));
+            prm.set(name, value);
+          }
+        prm.leave_subsection();
+        std::ostringstream text;
+        prm.print_parameters(text, ParameterHandler::ShortPRM);
+        prm.enter_subsection("Run");
+        for (unsigned int i = 0; i < free.size(); ++i)
+          prm.set(free[i].first, kept[i]);
+        prm.leave_subsection();
+        return text.str();
+      }
+
+      /// The first line where @p a and @p b differ, for a message.
+      std::string
+      first_difference(const std::string &a, const std::string &b)
+      {
+        std::istringstream in_a(a), in_b(b);
+        std::string        line_a, line_b, section;
+        while (true)
+          {
+            const bool more_a = static_cast<bool>(std::getline(in_a, line_a));
+            const bool more_b = static_cast<bool>(std::getline(in_b, line_b));
+            if (!more_a && !more_b)
+              return "";
+            const auto trimmed = [](const std::string &line) {
+              const auto first = line.find_first_not_of(' ');
+              return first == std::string::npos ? line : line.substr(first);
+            };
+            if (!more_a || !more_b || line_a != line_b)
+              return section + "'" + trimmed(line_b) +
+                     "' (the checkpoint's: '" + trimmed(line_a) + "')";
+            if (line_a.find("subsection") != std::string::npos)
+              section = trimmed(line_a) + ": ";
+          }
+      }
+
+      /// Throws InputError unless @p record is a checkpoint that a run with
+      /// the parameters @p path_text in @p out can go on from.
+      void
+      check_resumable(const Output::RunRecord     &record,
+                      const std::string           &path_text,
+                      const std::filesystem::path &out)
+      {
+        if (record.parameters != path_text)
+          throw InputError(
+            "Run/Resume: the checkpoint in '" + out.string() +
+            "' was written with other parameters; the first that differs: " +
+            first_difference(record.parameters, path_text) +
+            ". Resume with the checkpoint's parameters (only Run/Maximum "
+            "steps, Run/Checkpoint every (stages) and Run/Resume may change), "
+            "or start anew without Resume.");
+        if (record.finished)
+          throw InputError("Run/Resume: the run in '" + out.string() +
+                           "' ended at stage " + std::to_string(record.stage) +
+                           "; there is nothing to resume.");
+      }
     } // namespace
 
     void
@@ -216,12 +323,18 @@ namespace grainczm
       const MPI_Comm              communicator = MPI_COMM_WORLD;
       const bool                  root         = is_root(communicator);
       const std::filesystem::path out(run.output_directory);
+      // A resume is checked before anything in the folder is overwritten.
+      const std::string path_text = run_path_text(prm);
+      if (run.resume)
+        check_resumable(Output::Checkpoint(out, communicator).read(),
+                        path_text,
+                        out);
       on_root(communicator, [&]() {
         prepare_output_directory(run.output_directory,
                                  "Run/Output directory",
                                  prm);
       });
-      Log log(out / "log.txt", root);
+      Log log(out / "log.txt", root, run.resume);
 
       // The grain mesh: read, or generated (on process 0) and written
       // beside the results.
@@ -345,11 +458,65 @@ namespace grainczm
           Solvers::ExplicitDynamics<2> solver(model, explicit_parameters);
           log << "Explicit: " << solver.time_step_report() << "; K_grains u by "
               << model.grain_product() << "\n";
-          const double increment   = run.final_shortening / run.n_steps;
-          double       peak_stress = 0.;
-          unsigned int last_stage  = run.n_steps;
-          for (unsigned int stage = 1; stage <= run.n_steps; ++stage)
+          const double       increment = run.final_shortening / run.n_steps;
+          const unsigned int max_stages =
+            run.max_steps > 0 ? run.max_steps : 10 * run.n_steps;
+          const Output::Checkpoint checkpoint(out, communicator);
+          Output::RunRecord        record;
+          record.parameters = path_text;
+          if (run.resume)
             {
+              record =
+                checkpoint.read([&](std::istream &in, const std::string &file) {
+                  model.read_state(in, file);
+                  solver.read_state(in, file);
+                });
+              check_resumable(record, path_text, out);
+              if (root)
+                {
+                  for (const auto &row : record.statistics_rows)
+                    statistics->add_row(row);
+                  snapshots.restore(record.grains_series,
+                                    record.interfaces_series);
+                }
+              log << "Resumed from the checkpoint of stage " << record.stage
+                  << " (" << solver.n_steps() << " time steps, "
+                  << static_cast<long>(record.wall_time)
+                  << " s of wall time before)\n";
+            }
+          const unsigned long steps_before = solver.n_steps();
+          const double        wall_before  = record.wall_time;
+          // Everything a resumed run needs, written after the stage's row
+          // and snapshot.
+          const auto save = [&](const unsigned int stage, const bool finished) {
+            record.stage     = stage;
+            record.finished  = finished;
+            record.wall_time = wall_before + timer.wall_time();
+            if (root)
+              {
+                record.statistics_rows   = statistics->all_rows();
+                record.grains_series     = snapshots.grains();
+                record.interfaces_series = snapshots.interfaces();
+              }
+            checkpoint.write(record, [&](std::ostream &stream) {
+              model.write_state(stream);
+              solver.write_state(stream);
+            });
+          };
+          double      &peak_stress = record.peak_stress;
+          unsigned int last_stage  = record.stage;
+          bool         finished    = true;
+          for (unsigned int stage = record.stage + 1; stage <= run.n_steps;
+               ++stage)
+            {
+              if (stage > max_stages)
+                {
+                  log << "Stopped after Run/Maximum steps = " << max_stages
+                      << " stages; Run/Resume = true (with a larger Maximum "
+                         "steps) continues from its checkpoint.\n";
+                  finished = false;
+                  break;
+                }
               const auto  result = solver.run_stage(increment);
               const auto &u      = solver.displacement();
               auto row = common_row(stage, solver.platen_displacement(), u);
@@ -372,6 +539,7 @@ namespace grainczm
                 row.push_back(value);
               if (root) // a long run never loses what it computed
                 statistics->add_row(row);
+              last_stage = stage;
               log << "stage " << std::setw(4) << stage << "  displacement "
                   << std::setw(12) << solver.platen_displacement()
                   << " m  axial stress " << std::setw(12)
@@ -381,7 +549,8 @@ namespace grainczm
                   << (result.equilibrated ? "" : " (cycle limit reached)")
                   // The wall time so far: what a stage costs, for a user
                   // who plans a long run (the table stays deterministic).
-                  << "  [" << static_cast<long>(timer.wall_time()) << " s]"
+                  << "  [" << static_cast<long>(wall_before + timer.wall_time())
+                  << " s]"
                   << "\n";
               log.flush();
               if (run.output_every > 0 && stage % run.output_every == 0)
@@ -396,21 +565,30 @@ namespace grainczm
                   log << "Stopped post-peak: the axial stress " << stress * 1e-6
                       << " MPa is below " << run.stop_fraction
                       << " of the peak " << peak_stress * 1e-6 << " MPa.\n";
-                  last_stage = stage;
                   break;
                 }
+              if (run.checkpoint_every > 0 &&
+                  stage % run.checkpoint_every == 0 && stage < run.n_steps)
+                save(stage, false);
             }
+          const unsigned long steps_now = solver.n_steps() - steps_before;
           log << "Done: " << last_stage << " stages, " << solver.n_steps()
-              << " time steps in " << timer.wall_time() << " s ("
-              << solver.n_steps() * model.n_dofs() / timer.wall_time()
-              << " DoF steps/s); results in " << out.string() << "\n";
-          if (run.output_every == 0 || last_stage % run.output_every != 0)
+              << " time steps in " << wall_before + timer.wall_time() << " s ("
+              << steps_now * model.n_dofs() / timer.wall_time()
+              << " DoF steps/s" << (run.resume ? " since resuming" : "")
+              << "); results in " << out.string() << "\n";
+          if (finished &&
+              (run.output_every == 0 || last_stage % run.output_every != 0))
             snapshots.write(last_stage,
                             solver.time(),
                             model,
                             data,
                             solver.displacement(),
                             *triangulation);
+          // The end's state: a stopped run resumes from it; an ended one
+          // says so when asked to.
+          if (run.checkpoint_every > 0)
+            save(last_stage, finished);
           return;
         }
 

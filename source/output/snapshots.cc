@@ -105,5 +105,24 @@ namespace grainczm
       std::ofstream pvd_interfaces(directory / "interfaces.pvd");
       dealii::DataOutBase::write_pvd_record(pvd_interfaces, interfaces_series);
     }
+
+    const Snapshots::Series &
+    Snapshots::grains() const
+    {
+      return grains_series;
+    }
+
+    const Snapshots::Series &
+    Snapshots::interfaces() const
+    {
+      return interfaces_series;
+    }
+
+    void
+    Snapshots::restore(const Series &grains, const Series &interfaces)
+    {
+      grains_series     = grains;
+      interfaces_series = interfaces;
+    }
   } // namespace Output
 } // namespace grainczm

@@ -58,5 +58,11 @@ namespace grainczm
       file.write_dataset("statistics", table);
       file.set_attribute("columns", names);
     }
+
+    const std::vector<std::vector<double>> &
+    StatisticsTable::all_rows() const
+    {
+      return rows;
+    }
   } // namespace Output
 } // namespace grainczm

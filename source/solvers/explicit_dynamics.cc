@@ -5,6 +5,10 @@
 #include <grainczm/solvers/explicit_dynamics.h>
 
 #include <Epetra_Map.h>
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
 
 #include <cmath>
 #include <numeric>
@@ -364,6 +368,61 @@ namespace grainczm
     ExplicitDynamics<dim>::time_step_report() const
     {
       return report;
+    }
+
+    namespace
+    {
+      std::vector<double>
+      local_entries(const Model::VectorType &vector)
+      {
+        const double      *values = vector.trilinos_vector()[0];
+        const unsigned int n      = vector.trilinos_vector().MyLength();
+        return std::vector<double>(values, values + n);
+      }
+    } // namespace
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::write_state(std::ostream &out) const
+    {
+      boost::archive::binary_oarchive archive(out);
+      const std::vector<double>       displacement = local_entries(u),
+                                v                  = local_entries(velocity);
+      archive << displacement << v << dt << current_time << platen
+              << damping_energy << last_ratio << last_kinetic << steps
+              << report;
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::read_state(std::istream      &in,
+                                      const std::string &source)
+    {
+      std::vector<double> displacement, v;
+      try
+        {
+          boost::archive::binary_iarchive archive(in);
+          archive >> displacement >> v >> dt >> current_time >> platen >>
+            damping_energy >> last_ratio >> last_kinetic >> steps >> report;
+        }
+      catch (const std::exception &error)
+        {
+          throw InputError("'" + source +
+                           "' is not a readable solver state (truncated or "
+                           "corrupt: " +
+                           error.what() + ").");
+        }
+      const std::size_t n = free_mask.size();
+      if (displacement.size() != n || v.size() != n)
+        throw InputError("'" + source + "' holds " +
+                         std::to_string(displacement.size()) +
+                         " displacements for this process, the model " +
+                         std::to_string(n) + ": it belongs to another run.");
+      std::copy(displacement.begin(),
+                displacement.end(),
+                u.trilinos_vector()[0]);
+      std::copy(v.begin(), v.end(), velocity.trilinos_vector()[0]);
+      model.set_platen_shortening(platen);
     }
 
     template class ExplicitDynamics<2>;

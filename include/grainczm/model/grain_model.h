@@ -22,6 +22,7 @@
 #include <Epetra_Import.h>
 
 #include <array>
+#include <iosfwd>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -460,7 +461,29 @@ namespace grainczm
       std::array<unsigned int, CohesiveLaw::n_crack_states>
       crack_state_counts() const;
 
+      /**
+       * The model's whole evolving state, for a checkpoint: every interface
+       * point's committed and trial history, jumps, tractions, work and
+       * dissipation, the platen contact nodes' anchors and forces, the
+       * boundary work and the platen position. The rest (mesh, DoFs,
+       * stiffness, point order) is rebuilt from the parameters, and
+       * read_state() checks that it was rebuilt the same. This process's
+       * part only; grain_model_state.cc.
+       */
+      void
+      write_state(std::ostream &out) const;
+      /// Restores what write_state() wrote; throws InputError naming
+      /// @p source if the state does not belong to this model.
+      void
+      read_state(std::istream &in, const std::string &source);
+
     private:
+      /// Writes or reads the state through a boost archive (one code path
+      /// for both directions, so that they cannot drift apart).
+      template <class Archive>
+      void
+      transfer_state(Archive &archive);
+
       void
       setup_dofs();
       void

@@ -36,6 +36,16 @@ namespace grainczm
             const Model::VectorType        &u,
             const dealii::Triangulation<2> &triangulation);
 
+      /// The (time, file) series of the .pvd files so far (process 0).
+      using Series = std::vector<std::pair<double, std::string>>;
+      const Series &
+      grains() const;
+      const Series &
+      interfaces() const;
+      /// Continues the series of a resumed run (process 0).
+      void
+      restore(const Series &grains, const Series &interfaces);
+
     private:
       std::filesystem::path                       directory;
       std::vector<std::pair<double, std::string>> grains_series,

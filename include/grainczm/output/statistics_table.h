@@ -29,6 +29,10 @@ namespace grainczm
 
       void
       add_row(const std::vector<double> &values);
+      /// The rows so far (a checkpoint keeps them; a resumed run adds them
+      /// again to a new table, which rewrites the same files).
+      const std::vector<std::vector<double>> &
+      all_rows() const;
 
     private:
       std::filesystem::path            directory;

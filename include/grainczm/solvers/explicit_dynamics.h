@@ -5,6 +5,7 @@
 
 #include <grainczm/model/grain_model.h>
 
+#include <iosfwd>
 #include <string>
 
 namespace grainczm
@@ -94,6 +95,20 @@ namespace grainczm
       /// How Delta t was chosen (for the log).
       const std::string &
       time_step_report() const;
+
+      /**
+       * The solver's state for a checkpoint (with the model's,
+       * GrainModel::write_state()): this process's displacements and
+       * velocities, Delta t, time, platen position, damping work, the last
+       * step's figures and the step count. A run resumed from it continues
+       * exactly as the run that wrote it would have.
+       */
+      void
+      write_state(std::ostream &out) const;
+      /// Restores what write_state() wrote; throws InputError naming
+      /// @p source if it does not fit this model.
+      void
+      read_state(std::istream &in, const std::string &source);
 
     private:
       /// One central-difference step with the platens moving at @p speed.

@@ -1,0 +1,49 @@
+#!/bin/bash
+# A stopped explicit run resumed from its checkpoint gives the same stages,
+# bit for bit, as the run done in one go; a checkpoint that does not fit is
+# refused with a message naming why, never used.
+#   check_resume.sh <grainczm> <tests/cli folder>
+set -uo pipefail
+grainczm=$1 prm=$2
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+on2() { mpirun --oversubscribe -np 2 "$grainczm" run "$@"; }
+fail() { echo "check_resume: $*"; exit 1; }
+# expect_error <regex> <command...>: exit status 1 and the message.
+expect_error() {
+  local regex=$1; shift
+  local output status
+  output=$("$@" 2>&1); status=$?
+  [ "$status" -ne 0 ] || fail "'$*' succeeded, expected an error matching '$regex'"
+  grep -Eq "grainczm: error: .*$regex" <<< "$output" ||
+    fail "'$*': no message matching '$regex' in: $output"
+}
+straight=output/test_resume_straight stopped=output/test_resume
+rm -rf "$straight" "$stopped"
+on2 "$prm/run_resume_straight.prm" > /dev/null || fail "the straight run failed"
+expect_error "holds no checkpoint" on2 "$prm/run_resume_rest.prm"
+on2 "$prm/run_resume_first.prm" > /dev/null || fail "the first part failed"
+grep -q "Stopped after Run/Maximum steps = 3 stages" "$stopped/log.txt" ||
+  fail "the first part did not stop after 3 stages"
+# What does not fit: other physics, another process count, a damaged file.
+expect_error "Explicit: 'set Mass scaling += 50' \\(the checkpoint's: 'set Mass scaling += 100'\\)" on2 "$prm/run_resume_changed.prm"
+expect_error "resume on as many MPI processes" \
+  "$grainczm" run "$prm/run_resume_rest.prm"
+cp -r "$stopped/checkpoint" "$stopped/checkpoint.kept"
+truncate -s 1000 "$stopped/checkpoint/process-1-of-2.bin"
+expect_error "process-1-of-2.bin' (is not a readable|cannot be read)" \
+  on2 "$prm/run_resume_rest.prm"
+rm -rf "$stopped/checkpoint" && mv "$stopped/checkpoint.kept" "$stopped/checkpoint"
+# The resumed run: the same table as the straight one, byte for byte.
+on2 "$prm/run_resume_rest.prm" > /dev/null || fail "the resumed run failed"
+grep -q "Resumed from the checkpoint of stage 3" "$stopped/log.txt" ||
+  fail "the log does not say it resumed"
+cmp "$straight/statistics.csv" "$stopped/statistics.csv" ||
+  fail "the resumed run's statistics differ from the straight run's"
+[ "$(wc -l < "$stopped/statistics.csv")" -eq 7 ] || fail "not 6 stages"
+# Cracks formed before the stop (the state that had to be carried over).
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  NR == 4 && $c["points_intact"] >= 1456 { exit 1 }' "$stopped/statistics.csv" ||
+  fail "no interface had cracked by stage 3: the test would not test the history"
+expect_error "ended at stage 6; there is nothing to resume" \
+  on2 "$prm/run_resume_rest.prm"
+echo "resumed run identical to the straight one: $(wc -l < "$stopped/statistics.csv") lines"
