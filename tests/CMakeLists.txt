@@ -221,7 +221,17 @@ set_tests_properties(cli.suite_tiny PROPERTIES FIXTURES_SETUP suite_tiny
 add_test(NAME cli.suite_tiny_report
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_suite.sh output/test_suite_tiny
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties(cli.suite_tiny_report PROPERTIES FIXTURES_REQUIRED suite_tiny)
+set_tests_properties(cli.suite_tiny_report PROPERTIES FIXTURES_REQUIRED suite_tiny
+  RESOURCE_LOCK output/test_suite_tiny)
+# Suite/Resume: the finished tests read back, one without its checkpoint
+# run anew, the same report.
+add_test(NAME cli.suite_resume_reuses_tests
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_suite_resume.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli output/test_suite_tiny
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.suite_resume_reuses_tests PROPERTIES
+  FIXTURES_REQUIRED suite_tiny RESOURCE_LOCK output/test_suite_tiny
+  PASS_REGULAR_EXPRESSION "resumed suite: 2 tests read back, 1 run anew, the same report")
 # With grainczm's calibration of the interfaces the quick UCS peaks and
 # softens (doc/validation.md): the run stops at half the peak.
 add_test(NAME cli.ucs_recalibrated

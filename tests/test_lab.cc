@@ -290,6 +290,40 @@ TEST(Lab, MohrCoulombFitOverTheTestsThatPeak)
             std::string::npos)
     << text;
 
+  // A peak that may not be the strength (the curve climbed back and was
+  // still rising) is left out of the fit while two settled confinements
+  // remain, and taken (said so) when they would not.
+  std::vector<TestResult> unsettled = {test(Kind::ucs, 0, true, 200),
+                                       test(Kind::biaxial, 5, true, 260),
+                                       test(Kind::biaxial, 10, true, 300),
+                                       test(Kind::biaxial, 15, true, 500)};
+  unsettled[3].peak_recovering      = true;
+  std::ostringstream settled_report;
+  write_report(settled_report, suite, unsettled, "synthetic");
+  const MohrCoulomb settled =
+    fit_mohr_coulomb({0, 5 * MPa, 10 * MPa}, {200 * MPa, 260 * MPa, 300 * MPa});
+  std::ostringstream settled_cohesion;
+  settled_cohesion << "c = " << std::setprecision(4) << settled.cohesion / MPa;
+  EXPECT_NE(settled_report.str().find(
+              "Mohr–Coulomb fit of peak σ₁ against σ₃: " +
+              settled_cohesion.str()),
+            std::string::npos)
+    << settled_report.str();
+  EXPECT_NE(settled_report.str().find(
+              "over 3 compression tests; left out as well: t15, whose peak "
+              "may not be the strength"),
+            std::string::npos)
+    << settled_report.str();
+  unsettled[1].peak_recovering = true;
+  unsettled[2].peak_recovering = true;
+  std::ostringstream few_report;
+  write_report(few_report, suite, unsettled, "synthetic");
+  EXPECT_NE(few_report.str().find("including t5, t10, t15, whose peak may not "
+                                  "be the strength (too few settled peaks "
+                                  "without it)"),
+            std::string::npos)
+    << few_report.str();
+
   // Peaks at one confinement only: no fit, and why.
   const std::vector<TestResult> one = {test(Kind::ucs, 0, true, 200),
                                        test(Kind::biaxial, 5, false, 321)};

@@ -21,6 +21,7 @@
 #include <grainczm/solvers/path_following.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -123,8 +124,9 @@ namespace grainczm
             "directory instead of starting anew; statistics, log and "
             "snapshots go on where it stopped, and the stages come out as "
             "they would have in one run. Every parameter but Run/Maximum "
-            "steps, Run/Checkpoint every (stages) and Run/Resume must be "
-            "the checkpoint's, and so must the number of MPI processes.");
+            "steps, Run/Checkpoint every (stages), Run/Resume and "
+            "Suite/Resume must be the checkpoint's, and so must the number "
+            "of MPI processes.");
           prm.declare_entry("Output directory",
                             "output/run",
                             Patterns::DirectoryName(),
@@ -208,25 +210,30 @@ namespace grainczm
       std::string
       run_path_text(ParameterHandler &prm)
       {
-        const std::vector<std::pair<std::string, std::string>> free = {
-          {"Maximum steps", "0"},
-          {"Checkpoint every (stages)", "0"},
-          {"Resume", "false"},
-          {"Output directory", "."}};
-        prm.enter_subsection("Run");
+        // (subsection, entry, the fixed value); Suite/Resume too, since a
+        // suite's tests include the suite file.
+        const std::vector<std::array<std::string, 3>> free = {
+          {"Run", "Maximum steps", "0"},
+          {"Run", "Checkpoint every (stages)", "0"},
+          {"Run", "Resume", "false"},
+          {"Run", "Output directory", "."},
+          {"Suite", "Resume", "false"}};
         std::vector<std::string> kept;
-        for (const auto &[name, value] : free)
+        for (const auto &[section, name, value] : free)
           {
+            prm.enter_subsection(section);
             kept.push_back(prm.get(name));
             prm.set(name, value);
+            prm.leave_subsection();
           }
-        prm.leave_subsection();
         std::ostringstream text;
         prm.print_parameters(text, ParameterHandler::ShortPRM);
-        prm.enter_subsection("Run");
         for (unsigned int i = 0; i < free.size(); ++i)
-          prm.set(free[i].first, kept[i]);
-        prm.leave_subsection();
+          {
+            prm.enter_subsection(free[i][0]);
+            prm.set(free[i][1], kept[i]);
+            prm.leave_subsection();
+          }
         return text.str();
       }
 
@@ -267,8 +274,8 @@ namespace grainczm
             "' was written with other parameters; the first that differs: " +
             first_difference(record.parameters, path_text) +
             ". Resume with the checkpoint's parameters (only Run/Maximum "
-            "steps, Run/Checkpoint every (stages) and Run/Resume may change), "
-            "or start anew without Resume.");
+            "steps, Run/Checkpoint every (stages), Run/Resume and "
+            "Suite/Resume may change), or start anew without Resume.");
         if (record.finished)
           throw InputError("Run/Resume: the run in '" + out.string() +
                            "' ended at stage " + std::to_string(record.stage) +
@@ -299,13 +306,62 @@ namespace grainczm
       declare_run_sections(prm);
     }
 
-    void
-    run_run(const ParameterFile &file)
+    RunProgress
+    run_progress(const ParameterFile &file)
     {
       ParameterHandler prm;
       Materials::MaterialLibrary::declare_parameters(prm, file);
       declare_run_sections(prm);
       file.parse(prm);
+      RunParameters run;
+      run.parse_parameters(prm);
+      RunProgress              progress;
+      const Output::Checkpoint checkpoint(run.output_directory, MPI_COMM_WORLD);
+      if (!run.explicit_solver)
+        {
+          progress.note = "the implicit solver writes no checkpoint";
+          return progress;
+        }
+      if (!std::filesystem::exists(checkpoint.directory()))
+        {
+          progress.note = "no checkpoint";
+          return progress;
+        }
+      try
+        {
+          const Output::RunRecord record = checkpoint.read();
+          if (record.parameters != run_path_text(prm))
+            progress.note = "its checkpoint is of other parameters";
+          else
+            progress.state = record.finished ? RunProgress::State::finished :
+                                               RunProgress::State::stopped;
+        }
+      catch (const InputError &error)
+        {
+          progress.note = error.what();
+        }
+      return progress;
+    }
+
+    void
+    run_run(const ParameterFile &file)
+    {
+      run_run(file, false);
+    }
+
+    void
+    run_run(const ParameterFile &file, const bool resume)
+    {
+      ParameterHandler prm;
+      Materials::MaterialLibrary::declare_parameters(prm, file);
+      declare_run_sections(prm);
+      file.parse(prm);
+      if (resume)
+        {
+          prm.enter_subsection("Run");
+          prm.set("Resume", true);
+          prm.leave_subsection();
+        }
 
       Materials::MaterialLibrary materials;
       materials.parse_parameters(prm);

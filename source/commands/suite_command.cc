@@ -69,7 +69,20 @@ namespace grainczm
                         << ": " << test.name << " (" << run_file << ")\n";
             }
           MPI_Barrier(communicator);
-          run_run(ParameterFile(run_file));
+          const RunProgress progress = suite.resume ?
+                                         run_progress(ParameterFile(run_file)) :
+                                         RunProgress();
+          if (root && suite.resume)
+            std::cout << "=== " << test.name << ": "
+                      << (progress.state == RunProgress::State::finished ?
+                            "done before, its results are read back" :
+                          progress.state == RunProgress::State::stopped ?
+                            "stopped before, resumed from its checkpoint" :
+                            "run anew (" + progress.note + ")")
+                      << "\n";
+          if (progress.state != RunProgress::State::finished)
+            run_run(ParameterFile(run_file),
+                    progress.state == RunProgress::State::stopped);
           if (root)
             {
               const bool disc =

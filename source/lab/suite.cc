@@ -111,6 +111,16 @@ namespace grainczm
                         Patterns::DirectoryName(),
                         "Where report.md, results.csv/json, the plots and "
                         "one folder per test (its run.prm and results) go.");
+      prm.declare_entry(
+        "Resume",
+        "false",
+        Patterns::Bool(),
+        "true: a test whose folder holds the checkpoint of its finished run "
+        "with the same parameters is not run again (its results are read "
+        "back), one stopped on the way goes on from its checkpoint "
+        "(Run/Resume), the others run anew; so a long suite can be spread "
+        "over several sessions, and a report redrawn without rerunning. "
+        "Explicit tests only: the implicit solver writes no checkpoint.");
       prm.leave_subsection();
     }
 
@@ -138,6 +148,7 @@ namespace grainczm
       crack_initiation_threshold =
         prm.get_double("Crack initiation threshold (% of points)") / 100;
       report_directory = prm.get("Report directory");
+      resume           = prm.get_bool("Resume");
       prm.leave_subsection();
       if (n_realizations == 0)
         throw InputError("Suite/Number of realizations = 0: at least one "
@@ -448,6 +459,11 @@ namespace grainczm
         std::vector<double> s3, s1;
         double              envelope_largest  = 0;
         bool                envelope_complete = true;
+        // Peaks after which the curve climbed back and was still rising
+        // (TestResult::peak_recovering): the test may be stronger, so the
+        // fit leaves them out while enough settled peaks remain.
+        std::vector<double>      unsettled_s3, unsettled_s1;
+        std::vector<std::string> unsettled;
         for (const auto &r : results)
           {
             using K = TestSpecification::Kind;
@@ -461,7 +477,13 @@ namespace grainczm
               }
             // The platen force per width is sigma_1 itself (the
             // confinement acts on the sides).
-            if (r.peak_found)
+            if (r.peak_found && r.peak_recovering)
+              {
+                unsettled_s3.push_back(r.test.confining_stress);
+                unsettled_s1.push_back(r.peak_stress);
+                unsettled.push_back(r.test.name);
+              }
+            else if (r.peak_found)
               {
                 s3.push_back(r.test.confining_stress);
                 s1.push_back(r.peak_stress);
@@ -505,6 +527,25 @@ namespace grainczm
         // The fit needs peaks at two confinements at least. Tests without a
         // peak are left out and said so: they were stronger than their
         // largest stress, so the fit over the others is biased low there.
+        std::string unsettled_note;
+        if (!unsettled.empty())
+          {
+            std::string names;
+            for (const auto &name : unsettled)
+              names += (names.empty() ? "" : ", ") + name;
+            if (std::set<double>(s3.begin(), s3.end()).size() >= 2)
+              unsettled_note = "; left out as well: " + names +
+                               ", whose peak may not be the strength";
+            else
+              {
+                // Too few settled peaks for a fit: all of them, said so.
+                s3.insert(s3.end(), unsettled_s3.begin(), unsettled_s3.end());
+                s1.insert(s1.end(), unsettled_s1.begin(), unsettled_s1.end());
+                unsettled_note = "; including " + names +
+                                 ", whose peak may not be the strength (too "
+                                 "few settled peaks without it)";
+              }
+          }
         const std::set<double> confinements(s3.begin(), s3.end());
         const unsigned int     n_missing =
           std::count_if(results.begin(), results.end(), [](const auto &r) {
@@ -519,7 +560,10 @@ namespace grainczm
                               " compression tests with a peak; " +
                               std::to_string(n_missing) +
                               " without one (up to " + mpa(envelope_largest) +
-                              " MPa) left out";
+                              " MPa) left out" + unsettled_note;
+            else if (!unsettled_note.empty())
+              envelope_note = "over " + std::to_string(s3.size()) +
+                              " compression tests" + unsettled_note;
             values.push_back(
               {Statistic{envelope->friction_angle * 180 / M_PI, 0, 1},
                envelope_note});
@@ -653,7 +697,8 @@ namespace grainczm
                  "still rising when the platen travel ended; the test may "
                  "have more strength to show. Run it further (Suite/Final "
                  "axial strain (%)) before reading this peak as a strength "
-                 "(doc/lab.md).\n";
+                 "(doc/lab.md). The Mohr–Coulomb fit leaves it out while "
+                 "two confinements or more with settled peaks remain.\n";
       out << "\n## Cracks at the end of each test\n\nCracked (softening or "
              "broken) interface length by mode, and cracked points by "
              "interface type (Table 3's ids; mineral pairs in "

@@ -57,6 +57,26 @@ namespace grainczm
     declare_run_defaults(dealii::ParameterHandler &prm);
     void
     run_run(const ParameterFile &file);
+    /// `run`, as with Run/Resume = true if @p resume.
+    void
+    run_run(const ParameterFile &file, const bool resume);
+
+    /// What a run file's Output directory holds of that run.
+    struct RunProgress
+    {
+      enum class State
+      {
+        none,    ///< nothing to go on from (see note)
+        stopped, ///< a checkpoint it can be resumed from
+        finished ///< a checkpoint of the run's end
+      } state = State::none;
+      std::string note; ///< why none
+    };
+    /// Collective. Reads the checkpoint's record only (explicit runs; the
+    /// implicit solver writes none); a checkpoint of other parameters or
+    /// one that cannot be read counts as none.
+    RunProgress
+    run_progress(const ParameterFile &file);
 
     /// `suite`: the seed's test programme and the report (doc/lab.md).
     void

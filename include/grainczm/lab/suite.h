@@ -39,6 +39,8 @@ namespace grainczm
       unsigned int        n_steps;                    ///< per test
       double              crack_initiation_threshold; ///< fraction of points
       std::string         report_directory;
+      /// Reuse finished tests and resume stopped ones (explicit solver).
+      bool resume = false;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
