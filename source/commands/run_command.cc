@@ -27,6 +27,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -237,42 +238,95 @@ namespace grainczm
         return text.str();
       }
 
-      /// The first line where @p a and @p b differ, for a message.
-      std::string
-      first_difference(const std::string &a, const std::string &b)
+      /// Section/entry -> value, from ParameterHandler's ShortPRM text.
+      std::map<std::string, std::string>
+      parameter_entries(const std::string &text)
       {
-        std::istringstream in_a(a), in_b(b);
-        std::string        line_a, line_b, section;
-        while (true)
+        const auto trimmed = [](const std::string &text) {
+          const auto first = text.find_first_not_of(' ');
+          if (first == std::string::npos)
+            return std::string();
+          return text.substr(first, text.find_last_not_of(' ') - first + 1);
+        };
+        std::map<std::string, std::string> entries;
+        std::vector<std::string>           sections;
+        std::istringstream                 in(text);
+        std::string                        line;
+        while (std::getline(in, line))
           {
-            const bool more_a = static_cast<bool>(std::getline(in_a, line_a));
-            const bool more_b = static_cast<bool>(std::getline(in_b, line_b));
-            if (!more_a && !more_b)
-              return "";
-            const auto trimmed = [](const std::string &line) {
-              const auto first = line.find_first_not_of(' ');
-              return first == std::string::npos ? line : line.substr(first);
-            };
-            if (!more_a || !more_b || line_a != line_b)
-              return section + "'" + trimmed(line_b) +
-                     "' (the checkpoint's: '" + trimmed(line_a) + "')";
-            if (line_a.find("subsection") != std::string::npos)
-              section = trimmed(line_a) + ": ";
+            line = trimmed(line);
+            if (line.rfind("subsection ", 0) == 0)
+              sections.push_back(trimmed(line.substr(11)));
+            else if (line == "end" && !sections.empty())
+              sections.pop_back();
+            else if (line.rfind("set ", 0) == 0 &&
+                     line.find('=') != std::string::npos)
+              {
+                std::string key;
+                for (const auto &section : sections)
+                  key += section + "/";
+                const auto equals = line.find('=');
+                entries[key + trimmed(line.substr(4, equals - 4))] =
+                  trimmed(line.substr(equals + 1));
+              }
           }
+        return entries;
+      }
+
+      /**
+       * Why a run with the parameters @p current cannot go on from a
+       * checkpoint written with @p checkpoint ("" if it can): an entry of
+       * different value, or one the checkpoint has and this version of
+       * grainczm not. An entry that this version has and the checkpoint not
+       * (a parameter added since) must hold its default, @p defaults: then
+       * the run is the one the checkpoint's version ran.
+       */
+      std::string
+      parameter_difference(const std::string &checkpoint,
+                           const std::string &current,
+                           const std::string &defaults)
+      {
+        const auto then    = parameter_entries(checkpoint),
+                   now     = parameter_entries(current),
+                   initial = parameter_entries(defaults);
+        for (const auto &[key, value] : then)
+          {
+            const auto found = now.find(key);
+            if (found == now.end())
+              return key + " (the checkpoint's: '" + value +
+                     "') is no parameter of this version";
+            if (found->second != value)
+              return key + " = '" + found->second + "' (the checkpoint's: '" +
+                     value + "')";
+          }
+        for (const auto &[key, value] : now)
+          if (then.count(key) == 0)
+            {
+              const auto found = initial.find(key);
+              if (found == initial.end() || found->second != value)
+                return key + " = '" + value +
+                       "', a parameter the checkpoint's version did not have, "
+                       "not at its default";
+            }
+        return "";
       }
 
       /// Throws InputError unless @p record is a checkpoint that a run with
-      /// the parameters @p path_text in @p out can go on from.
+      /// the parameters @p path_text (@p defaults: the defaults) in @p out
+      /// can go on from.
       void
       check_resumable(const Output::RunRecord     &record,
                       const std::string           &path_text,
+                      const std::string           &defaults,
                       const std::filesystem::path &out)
       {
-        if (record.parameters != path_text)
+        const std::string difference =
+          parameter_difference(record.parameters, path_text, defaults);
+        if (!difference.empty())
           throw InputError(
             "Run/Resume: the checkpoint in '" + out.string() +
             "' was written with other parameters; the first that differs: " +
-            first_difference(record.parameters, path_text) +
+            difference +
             ". Resume with the checkpoint's parameters (only Run/Maximum "
             "steps, Run/Checkpoint every (stages), Run/Resume and "
             "Suite/Resume may change), or start anew without Resume.");
@@ -280,6 +334,18 @@ namespace grainczm
           throw InputError("Run/Resume: the run in '" + out.string() +
                            "' ended at stage " + std::to_string(record.stage) +
                            "; there is nothing to resume.");
+      }
+
+      /// The default of every entry a run file can set (ShortPRM text).
+      std::string
+      default_parameter_text(const ParameterFile &file)
+      {
+        ParameterHandler prm;
+        Materials::MaterialLibrary::declare_parameters(prm, file);
+        declare_run_sections(prm);
+        std::ostringstream text;
+        prm.print_parameters(text, ParameterHandler::ShortPRM);
+        return text.str();
       }
     } // namespace
 
@@ -330,7 +396,10 @@ namespace grainczm
       try
         {
           const Output::RunRecord record = checkpoint.read();
-          if (record.parameters != run_path_text(prm))
+          if (!parameter_difference(record.parameters,
+                                    run_path_text(prm),
+                                    default_parameter_text(file))
+                 .empty())
             progress.note = "its checkpoint is of other parameters";
           else
             progress.state = record.finished ? RunProgress::State::finished :
@@ -381,9 +450,11 @@ namespace grainczm
       const std::filesystem::path out(run.output_directory);
       // A resume is checked before anything in the folder is overwritten.
       const std::string path_text = run_path_text(prm);
+      const std::string defaults  = default_parameter_text(file);
       if (run.resume)
         check_resumable(Output::Checkpoint(out, communicator).read(),
                         path_text,
+                        defaults,
                         out);
       on_root(communicator, [&]() {
         prepare_output_directory(run.output_directory,
@@ -527,7 +598,7 @@ namespace grainczm
                   model.read_state(in, file);
                   solver.read_state(in, file);
                 });
-              check_resumable(record, path_text, out);
+              check_resumable(record, path_text, defaults, out);
               if (root)
                 {
                   for (const auto &row : record.statistics_rows)

@@ -25,7 +25,8 @@ on2 "$prm/run_resume_first.prm" > /dev/null || fail "the first part failed"
 grep -q "Stopped after Run/Maximum steps = 3 stages" "$stopped/log.txt" ||
   fail "the first part did not stop after 3 stages"
 # What does not fit: other physics, another process count, a damaged file.
-expect_error "Explicit: 'set Mass scaling += 50' \\(the checkpoint's: 'set Mass scaling += 100'\\)" on2 "$prm/run_resume_changed.prm"
+expect_error "Explicit/Mass scaling = '50' \\(the checkpoint's: '100'\\)" \
+  on2 "$prm/run_resume_changed.prm"
 expect_error "resume on as many MPI processes" \
   "$grainczm" run "$prm/run_resume_rest.prm"
 cp -r "$stopped/checkpoint" "$stopped/checkpoint.kept"
