@@ -32,6 +32,12 @@ namespace grainczm
          "statistics.csv, log.txt, VTU",
          &declare_run_defaults,
          &run_run},
+        {"resume",
+         "continue a stopped explicit run from the checkpoint in its output "
+         "directory (the run file it was started with; the same as run with "
+         "Run/Resume = true)",
+         &declare_run_defaults,
+         &run_resume},
         {"suite",
          "run the seed's test programme (UCS, biaxial, Brazilian) and write "
          "a report against Table 4 (report.md, CSV, JSON, plots)",

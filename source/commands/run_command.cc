@@ -419,6 +419,12 @@ namespace grainczm
     }
 
     void
+    run_resume(const ParameterFile &file)
+    {
+      run_run(file, true);
+    }
+
+    void
     run_run(const ParameterFile &file, const bool resume)
     {
       ParameterHandler prm;

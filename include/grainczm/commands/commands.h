@@ -60,6 +60,9 @@ namespace grainczm
     /// `run`, as with Run/Resume = true if @p resume.
     void
     run_run(const ParameterFile &file, const bool resume);
+    /// `resume`: run_run(file, true).
+    void
+    run_resume(const ParameterFile &file);
 
     /// What a run file's Output directory holds of that run.
     struct RunProgress
