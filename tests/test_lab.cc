@@ -273,22 +273,27 @@ TEST(Lab, MohrCoulombFitOverTheTestsThatPeak)
                                            test(Kind::brazilian, 0, true, 12)};
   SuiteParameters               suite;
   suite.n_realizations = 1;
-  std::ostringstream report;
-  write_report(report, suite, results, "synthetic");
-  const MohrCoulomb expected =
-    fit_mohr_coulomb({0, 10 * MPa, 15 * MPa},
-                     {200 * MPa, 300 * MPa, 350 * MPa});
-  const std::string  text = report.str();
-  std::ostringstream cohesion;
-  cohesion << "c = " << std::setprecision(4) << expected.cohesion / MPa;
-  EXPECT_NE(text.find("Mohr–Coulomb fit of peak σ₁ against σ₃: " +
-                      cohesion.str()),
-            std::string::npos)
-    << text;
-  EXPECT_NE(text.find("over the 3 compression tests with a peak; 1 without "
-                      "one (up to 321 MPa) left out"),
-            std::string::npos)
-    << text;
+  const auto report_of = [&suite](const std::vector<TestResult> &tests) {
+    std::ostringstream report;
+    write_report(report, suite, tests, "synthetic");
+    return report.str();
+  };
+  const auto expect_in = [](const std::string &text, const std::string &part) {
+    EXPECT_NE(text.find(part), std::string::npos) << part << "\n" << text;
+  };
+  const auto fit_line = [](const MohrCoulomb &fit) {
+    std::ostringstream line;
+    line << "Mohr–Coulomb fit of peak σ₁ against σ₃: c = "
+         << std::setprecision(4) << fit.cohesion / MPa;
+    return line.str();
+  };
+  const std::string text = report_of(results);
+  expect_in(text,
+            fit_line(fit_mohr_coulomb({0, 10 * MPa, 15 * MPa},
+                                      {200 * MPa, 300 * MPa, 350 * MPa})));
+  expect_in(text,
+            "over the 3 compression tests with a peak; 1 without one (up to "
+            "321 MPa) left out");
 
   // A peak that may not be the strength (the curve climbed back and was
   // still rising) is left out of the fit while two settled confinements
@@ -298,40 +303,22 @@ TEST(Lab, MohrCoulombFitOverTheTestsThatPeak)
                                        test(Kind::biaxial, 10, true, 300),
                                        test(Kind::biaxial, 15, true, 500)};
   unsettled[3].peak_recovering      = true;
-  std::ostringstream settled_report;
-  write_report(settled_report, suite, unsettled, "synthetic");
-  const MohrCoulomb settled =
-    fit_mohr_coulomb({0, 5 * MPa, 10 * MPa}, {200 * MPa, 260 * MPa, 300 * MPa});
-  std::ostringstream settled_cohesion;
-  settled_cohesion << "c = " << std::setprecision(4) << settled.cohesion / MPa;
-  EXPECT_NE(settled_report.str().find(
-              "Mohr–Coulomb fit of peak σ₁ against σ₃: " +
-              settled_cohesion.str()),
-            std::string::npos)
-    << settled_report.str();
-  EXPECT_NE(settled_report.str().find(
-              "over 3 compression tests; left out as well: t15, whose peak "
-              "may not be the strength"),
-            std::string::npos)
-    << settled_report.str();
+  const std::string settled         = report_of(unsettled);
+  expect_in(settled,
+            fit_line(fit_mohr_coulomb({0, 5 * MPa, 10 * MPa},
+                                      {200 * MPa, 260 * MPa, 300 * MPa})));
+  expect_in(settled,
+            "over 3 compression tests; left out as well: t15, whose peak may "
+            "not be the strength");
   unsettled[1].peak_recovering = true;
   unsettled[2].peak_recovering = true;
-  std::ostringstream few_report;
-  write_report(few_report, suite, unsettled, "synthetic");
-  EXPECT_NE(few_report.str().find("including t5, t10, t15, whose peak may not "
-                                  "be the strength (too few settled peaks "
-                                  "without it)"),
-            std::string::npos)
-    << few_report.str();
+  expect_in(report_of(unsettled),
+            "including t5, t10, t15, whose peak may not be the strength (too "
+            "few settled peaks without it)");
 
   // Peaks at one confinement only: no fit, and why.
-  const std::vector<TestResult> one = {test(Kind::ucs, 0, true, 200),
-                                       test(Kind::biaxial, 5, false, 321)};
-  std::ostringstream            no_fit;
-  write_report(no_fit, suite, one, "synthetic");
-  EXPECT_NE(no_fit.str().find("No Mohr–Coulomb fit: peaks at fewer than two "
-                              "confinements (no peak in 1 compression "
-                              "test(s), up to 321 MPa)"),
-            std::string::npos)
-    << no_fit.str();
+  expect_in(report_of({test(Kind::ucs, 0, true, 200),
+                       test(Kind::biaxial, 5, false, 321)}),
+            "No Mohr–Coulomb fit: peaks at fewer than two confinements (no "
+            "peak in 1 compression test(s), up to 321 MPa)");
 }
