@@ -287,13 +287,20 @@ TEST(Lab, MohrCoulombFitOverTheTestsThatPeak)
          << std::setprecision(4) << fit.cohesion / MPa;
     return line.str();
   };
-  const std::string text = report_of(results);
-  expect_in(text,
-            fit_line(fit_mohr_coulomb({0, 10 * MPa, 15 * MPa},
-                                      {200 * MPa, 300 * MPa, 350 * MPa})));
-  expect_in(text,
-            "over the 3 compression tests with a peak; 1 without one (up to "
-            "321 MPa) left out");
+  // The report of @p tests states the fit through (s3, s1) with @p note.
+  const auto expect_fit = [&](const std::vector<TestResult> &tests,
+                              const std::vector<double>     &s3,
+                              const std::vector<double>     &s1,
+                              const std::string             &note) {
+    const std::string text = report_of(tests);
+    expect_in(text, fit_line(fit_mohr_coulomb(s3, s1)));
+    expect_in(text, note);
+  };
+  expect_fit(results,
+             {0, 10 * MPa, 15 * MPa},
+             {200 * MPa, 300 * MPa, 350 * MPa},
+             "over the 3 compression tests with a peak; 1 without one (up to "
+             "321 MPa) left out");
 
   // A peak that may not be the strength (the curve climbed back and was
   // still rising) is left out of the fit while two settled confinements
@@ -303,13 +310,11 @@ TEST(Lab, MohrCoulombFitOverTheTestsThatPeak)
                                        test(Kind::biaxial, 10, true, 300),
                                        test(Kind::biaxial, 15, true, 500)};
   unsettled[3].peak_recovering      = true;
-  const std::string settled         = report_of(unsettled);
-  expect_in(settled,
-            fit_line(fit_mohr_coulomb({0, 5 * MPa, 10 * MPa},
-                                      {200 * MPa, 260 * MPa, 300 * MPa})));
-  expect_in(settled,
-            "over 3 compression tests; left out as well: t15, whose peak may "
-            "not be the strength");
+  expect_fit(unsettled,
+             {0, 5 * MPa, 10 * MPa},
+             {200 * MPa, 260 * MPa, 300 * MPa},
+             "over 3 compression tests; left out as well: t15, whose peak may "
+             "not be the strength");
   unsettled[1].peak_recovering = true;
   unsettled[2].peak_recovering = true;
   expect_in(report_of(unsettled),
