@@ -232,6 +232,18 @@ add_test(NAME cli.suite_resume_reuses_tests
 set_tests_properties(cli.suite_resume_reuses_tests PROPERTIES
   FIXTURES_REQUIRED suite_tiny RESOURCE_LOCK output/test_suite_tiny
   PASS_REGULAR_EXPRESSION "resumed suite: 2 tests read back, 1 run anew, the same report")
+# Suite/Processes per test: the tests side by side, one per process, give
+# the one-process suite's report; a group size that does not divide the
+# process count is refused.
+add_test(NAME cli.suite_side_by_side
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_suite_side_by_side.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli output/test_suite_tiny
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.suite_side_by_side PROPERTIES
+  FIXTURES_REQUIRED suite_tiny RESOURCE_LOCK output/test_suite_tiny PROCESSORS 2
+  PASS_REGULAR_EXPRESSION "side by side: 3 tests on 2 processes, the one-process suite's report")
+grainczm_expect_error(suite_bad_group "Processes per test = 2 does not divide the 1 MPI processes of this run; allowed: 0 \\(all\\), 1\\."
+  suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_bad_group.prm)
 # With grainczm's calibration of the interfaces the quick UCS peaks and
 # softens (doc/validation.md): the run stops at half the peak.
 add_test(NAME cli.ucs_recalibrated
@@ -261,5 +273,11 @@ add_test(NAME cli.resume_same_stages
 set_tests_properties(cli.resume_same_stages PROPERTIES
   PASS_REGULAR_EXPRESSION "resumed run identical to the straight one: 7 lines"
   PROCESSORS 2 RESOURCE_LOCK output/test_resume)
-grainczm_expect_error(resume_implicit "Run/Resume = true needs Run/Solver = explicit"
-  run ${CMAKE_SOURCE_DIR}/tests/cli/run_resume_implicit.prm)
+# The same for the implicit solver, stopped inside a relaxation.
+add_test(NAME cli.resume_implicit_same_steps
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_resume_implicit.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.resume_implicit_same_steps PROPERTIES
+  PASS_REGULAR_EXPRESSION "resumed implicit run identical to the straight one: 101 lines"
+  PROCESSORS 2 RESOURCE_LOCK output/test_resume_implicit)

@@ -25,6 +25,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -112,20 +113,20 @@ namespace grainczm
             "Checkpoint every (stages)",
             "1",
             Patterns::Integer(0),
-            "Explicit solver: write what a resumed run needs (the model's and "
-            "the solver's state, the statistics so far) into <Output "
-            "directory>/checkpoint every this many stages and at the end; a "
-            "new checkpoint replaces the old one only once it is whole. 0: "
-            "never. The implicit solver writes none.");
+            "Write what a resumed run needs (the model's and the solver's "
+            "state, the statistics so far) into <Output directory>/checkpoint "
+            "every this many stages (explicit solver) or steps (implicit) and "
+            "at the end; a new checkpoint replaces the old one only once it "
+            "is whole. 0: never.");
           prm.declare_entry(
             "Resume",
             "false",
             Patterns::Bool(),
-            "Explicit solver: continue the run whose checkpoint is in Output "
-            "directory instead of starting anew; statistics, log and "
-            "snapshots go on where it stopped, and the stages come out as "
-            "they would have in one run. Every parameter but Run/Maximum "
-            "steps, Run/Checkpoint every (stages), Run/Resume and "
+            "Continue the run whose checkpoint is in Output directory "
+            "instead of starting anew; statistics, log and snapshots go on "
+            "where it stopped, and the stages (explicit) or steps (implicit, "
+            "with the direct solver) come out as they would have in one run. "
+            "Every parameter but Run/Maximum steps, Run/Checkpoint every (stages), Run/Resume and "
             "Suite/Resume must be the checkpoint's, and so must the number "
             "of MPI processes.");
           prm.declare_entry("Output directory",
@@ -153,10 +154,6 @@ namespace grainczm
           checkpoint_every = prm.get_integer("Checkpoint every (stages)");
           resume           = prm.get_bool("Resume");
           prm.leave_subsection();
-          if (resume && !explicit_solver)
-            throw InputError(
-              "Run/Resume = true needs Run/Solver = explicit: the implicit "
-              "solver writes no checkpoint.");
           if (final_shortening == 0.)
             throw InputError(
               "Run/Final platen displacement (mm) must not be 0: "
@@ -169,10 +166,14 @@ namespace grainczm
       class Log
       {
       public:
+        /// @p console: echo to standard output too (not when tests of a
+        /// suite run side by side, whose lines would interleave).
         Log(const std::filesystem::path &file,
             const bool                   active,
-            const bool                   append = false)
+            const bool                   console,
+            const bool                   append)
             : active(active)
+            , console(console)
         {
           if (active)
             this->file.open(file, append ? std::ios::app : std::ios::out);
@@ -183,7 +184,8 @@ namespace grainczm
         {
           if (active)
             {
-              std::cout << value;
+              if (console)
+                std::cout << value;
               file << value;
             }
           return *this;
@@ -200,6 +202,7 @@ namespace grainczm
 
       private:
         bool          active;
+        bool          console;
         std::ofstream file;
       };
 
@@ -332,8 +335,55 @@ namespace grainczm
             "Suite/Resume may change), or start anew without Resume.");
         if (record.finished)
           throw InputError("Run/Resume: the run in '" + out.string() +
-                           "' ended at stage " + std::to_string(record.stage) +
+                           "' ended at stage (explicit) or step (implicit) " +
+                           std::to_string(record.stage) +
                            "; there is nothing to resume.");
+      }
+
+      /// Reads the checkpoint of a run to resume (@p read_states: the
+      /// model's and the solver's), checks that the run can go on from it,
+      /// and continues the tables and series from it (process 0 holds
+      /// them).
+      Output::RunRecord
+      resume_from(const Output::Checkpoint &checkpoint,
+                  const std::function<void(std::istream &, const std::string &)>
+                                                         &read_states,
+                  const std::string                      &path_text,
+                  const std::string                      &defaults,
+                  const std::filesystem::path            &out,
+                  std::optional<Output::StatisticsTable> &statistics,
+                  Output::Snapshots                      &snapshots)
+      {
+        const Output::RunRecord record = checkpoint.read(read_states);
+        check_resumable(record, path_text, defaults, out);
+        if (statistics)
+          {
+            for (const auto &row : record.statistics_rows)
+              statistics->add_row(row);
+            snapshots.restore(record.grains_series, record.interfaces_series);
+          }
+        return record;
+      }
+
+      /// The run's side of a checkpoint: where it is, whether it ended, the
+      /// wall time so far, and (process 0) the tables and series.
+      void
+      record_outputs(Output::RunRecord                            &record,
+                     const unsigned int                            stage,
+                     const bool                                    finished,
+                     const double                                  wall_time,
+                     const std::optional<Output::StatisticsTable> &statistics,
+                     const Output::Snapshots                      &snapshots)
+      {
+        record.stage     = stage;
+        record.finished  = finished;
+        record.wall_time = wall_time;
+        if (statistics)
+          {
+            record.statistics_rows   = statistics->all_rows();
+            record.grains_series     = snapshots.grains();
+            record.interfaces_series = snapshots.interfaces();
+          }
       }
 
       /// The default of every entry a run file can set (ShortPRM text).
@@ -375,6 +425,12 @@ namespace grainczm
     RunProgress
     run_progress(const ParameterFile &file)
     {
+      return run_progress(file, MPI_COMM_WORLD);
+    }
+
+    RunProgress
+    run_progress(const ParameterFile &file, const MPI_Comm communicator)
+    {
       ParameterHandler prm;
       Materials::MaterialLibrary::declare_parameters(prm, file);
       declare_run_sections(prm);
@@ -382,12 +438,7 @@ namespace grainczm
       RunParameters run;
       run.parse_parameters(prm);
       RunProgress              progress;
-      const Output::Checkpoint checkpoint(run.output_directory, MPI_COMM_WORLD);
-      if (!run.explicit_solver)
-        {
-          progress.note = "the implicit solver writes no checkpoint";
-          return progress;
-        }
+      const Output::Checkpoint checkpoint(run.output_directory, communicator);
       if (!std::filesystem::exists(checkpoint.directory()))
         {
           progress.note = "no checkpoint";
@@ -427,6 +478,15 @@ namespace grainczm
     void
     run_run(const ParameterFile &file, const bool resume)
     {
+      run_run(file, resume, MPI_COMM_WORLD, true);
+    }
+
+    void
+    run_run(const ParameterFile &file,
+            const bool           resume,
+            const MPI_Comm       communicator,
+            const bool           console)
+    {
       ParameterHandler prm;
       Materials::MaterialLibrary::declare_parameters(prm, file);
       declare_run_sections(prm);
@@ -451,8 +511,7 @@ namespace grainczm
       RunParameters run;
       run.parse_parameters(prm);
 
-      const MPI_Comm              communicator = MPI_COMM_WORLD;
-      const bool                  root         = is_root(communicator);
+      const bool                  root = is_root(communicator);
       const std::filesystem::path out(run.output_directory);
       // A resume is checked before anything in the folder is overwritten.
       const std::string path_text = run_path_text(prm);
@@ -467,7 +526,7 @@ namespace grainczm
                                  "Run/Output directory",
                                  prm);
       });
-      Log log(out / "log.txt", root, run.resume);
+      Log log(out / "log.txt", root, console, run.resume);
 
       // The grain mesh: read, or generated (on process 0) and written
       // beside the results.
@@ -599,19 +658,17 @@ namespace grainczm
           record.parameters = path_text;
           if (run.resume)
             {
-              record =
-                checkpoint.read([&](std::istream &in, const std::string &file) {
+              record = resume_from(
+                checkpoint,
+                [&](std::istream &in, const std::string &file) {
                   model.read_state(in, file);
                   solver.read_state(in, file);
-                });
-              check_resumable(record, path_text, defaults, out);
-              if (root)
-                {
-                  for (const auto &row : record.statistics_rows)
-                    statistics->add_row(row);
-                  snapshots.restore(record.grains_series,
-                                    record.interfaces_series);
-                }
+                },
+                path_text,
+                defaults,
+                out,
+                statistics,
+                snapshots);
               log << "Resumed from the checkpoint of stage " << record.stage
                   << " (" << solver.n_steps() << " time steps, "
                   << static_cast<long>(record.wall_time)
@@ -622,15 +679,12 @@ namespace grainczm
           // Everything a resumed run needs, written after the stage's row
           // and snapshot.
           const auto save = [&](const unsigned int stage, const bool finished) {
-            record.stage     = stage;
-            record.finished  = finished;
-            record.wall_time = wall_before + timer.wall_time();
-            if (root)
-              {
-                record.statistics_rows   = statistics->all_rows();
-                record.grains_series     = snapshots.grains();
-                record.interfaces_series = snapshots.interfaces();
-              }
+            record_outputs(record,
+                           stage,
+                           finished,
+                           wall_before + timer.wall_time(),
+                           statistics,
+                           snapshots);
             checkpoint.write(record, [&](std::ostream &stream) {
               model.write_state(stream);
               solver.write_state(stream);
@@ -738,13 +792,47 @@ namespace grainczm
       const double              increment = run.final_shortening / run.n_steps;
       Solvers::PathFollowing<2> solver(
         model, newton, path_parameters, increment, run.max_cut_backs);
-      Model::VectorType u            = model.create_vector();
-      double            displacement = 0;
-      double            peak_stress  = 0.;
-      unsigned int      step         = 0;
-      // What the dashpots of IMPL-EX's relaxation steps dissipated [J/m].
-      double        relaxation_dissipation = 0.;
+      Model::VectorType        u = model.create_vector();
+      const Output::Checkpoint checkpoint(out, communicator);
+      Output::RunRecord        record;
+      record.parameters = path_text;
+      if (run.resume)
+        {
+          record = resume_from(
+            checkpoint,
+            [&](std::istream &in, const std::string &file) {
+              model.read_state(in, file);
+              solver.read_state(in, file, u);
+            },
+            path_text,
+            defaults,
+            out,
+            statistics,
+            snapshots);
+          log << "Resumed from the checkpoint of step " << record.stage << " ("
+              << static_cast<long>(record.wall_time)
+              << " s of wall time before)\n";
+        }
+      double        displacement = solver.load_factor();
+      double       &peak_stress  = record.peak_stress;
+      unsigned int  step         = record.stage;
+      const double  wall_before  = record.wall_time;
       dealii::Timer timer;
+      // Everything a resumed run needs, written after the step's row and
+      // snapshot.
+      const auto save = [&](const bool finished) {
+        record_outputs(record,
+                       step,
+                       finished,
+                       wall_before + timer.wall_time(),
+                       statistics,
+                       snapshots);
+        checkpoint.write(record, [&](std::ostream &stream) {
+          model.write_state(stream);
+          solver.write_state(stream, u);
+        });
+      };
+      bool finished = true;
       // Where the time goes, summed over the run (printed at its end).
       std::ostringstream  timing;
       dealii::TimerOutput timers(communicator,
@@ -756,11 +844,13 @@ namespace grainczm
       while (std::abs(displacement) <
              std::abs(run.final_shortening) * (1 - 1e-12))
         {
-          if (step == max_steps)
+          if (step >= max_steps)
             {
               log << "Stopped after Run/Maximum steps = " << max_steps
                   << " steps at platen displacement " << displacement
-                  << " m.\n";
+                  << " m; Run/Resume = true (with a larger Maximum steps) "
+                     "continues from its checkpoint.\n";
+              finished = false;
               break;
             }
           // The last displacement step ends on the final displacement.
@@ -802,14 +892,13 @@ namespace grainczm
           ++step;
           displacement       = result.load_factor;
           const double force = model.top_reaction();
-          relaxation_dissipation += result.relaxation_dissipation;
-          auto row = common_row(step, displacement, u);
+          auto         row   = common_row(step, displacement, u);
           for (const double value : {static_cast<double>(result.iterations),
                                      static_cast<double>(result.constraint),
                                      result.path_increment,
                                      result.dissipation,
                                      result.relaxation_factor,
-                                     relaxation_dissipation})
+                                     solver.relaxation_dissipation()})
             row.push_back(value);
           if (root) // a long run never loses what it computed
             statistics->add_row(row);
@@ -851,19 +940,25 @@ namespace grainczm
                   << peak_stress * 1e-6 << " MPa.\n";
               break;
             }
+          if (run.checkpoint_every > 0 && step % run.checkpoint_every == 0)
+            save(false);
         }
-      if (relaxation_dissipation > 0)
+      if (solver.relaxation_dissipation() > 0)
         log << "Relaxation steps: their dashpots dissipated "
-            << relaxation_dissipation << " J/m, against "
+            << solver.relaxation_dissipation() << " J/m, against "
             << model.dissipated_energy()
             << " J/m dissipated by the interfaces.\n";
-      log << "Done: " << step << " steps in " << timer.wall_time()
+      log << "Done: " << step << " steps in " << wall_before + timer.wall_time()
           << " s; results in " << out.string() << "\n";
       timers.print_wall_time_statistics(communicator);
       log << timing.str();
 
       if (run.output_every == 0 || step % run.output_every != 0)
         snapshots.write(step, displacement, model, data, u, *triangulation);
+      // The end's state: a stopped run resumes from it; an ended one says
+      // so when asked to.
+      if (run.checkpoint_every > 0)
+        save(finished);
     }
   } // namespace Commands
 } // namespace grainczm

@@ -4,6 +4,7 @@
 #include <grainczm/base/mpi_tools.h>
 #include <grainczm/base/output_directory.h>
 #include <grainczm/base/parameter_file.h>
+#include <grainczm/base/process_groups.h>
 #include <grainczm/commands/commands.h>
 #include <grainczm/lab/suite.h>
 #include <grainczm/materials/material_library.h>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace grainczm
 {
@@ -38,10 +40,13 @@ namespace grainczm
       const unsigned int first_seed = prm.get_integer("Random seed");
       prm.leave_subsection();
 
-      const MPI_Comm              communicator = MPI_COMM_WORLD;
-      const bool                  root         = is_root(communicator);
+      const MPI_Comm              world = MPI_COMM_WORLD;
+      const bool                  root  = is_root(world);
       const std::filesystem::path report(suite.report_directory);
-      on_root(communicator, [&]() {
+      const ProcessGroups         groups(suite.processes_per_test,
+                                 world,
+                                 "Suite/Processes per test");
+      on_root(world, [&]() {
         prepare_output_directory(suite.report_directory,
                                  "Suite/Report directory",
                                  prm);
@@ -49,53 +54,108 @@ namespace grainczm
       const std::string suite_file =
         std::filesystem::absolute(file.path()).string();
 
+      // Every test's run file first, so that the groups need not wait for
+      // each other.
+      const auto tests    = Lab::test_programme(suite, first_seed);
+      const auto run_file = [&](const Lab::TestSpecification &test) {
+        return std::filesystem::absolute(report / test.name / "run.prm")
+          .string();
+      };
+      on_root(world, [&]() {
+        for (const auto &test : tests)
+          {
+            const std::filesystem::path folder = report / test.name;
+            std::filesystem::create_directories(folder);
+            std::ofstream(run_file(test)) << Lab::test_parameters(
+              test,
+              suite,
+              suite_file,
+              std::filesystem::absolute(folder).string());
+          }
+      });
+      const auto measure_test = [&](const Lab::TestSpecification &test) {
+        const bool disc = test.kind == Lab::TestSpecification::Kind::brazilian;
+        const auto curve =
+          Lab::read_curve((report / test.name / "statistics.csv").string(),
+                          disc);
+        return Lab::measure(test, curve, suite.crack_initiation_threshold);
+      };
+      const auto say = [](const std::string &line) {
+        // One write per line: the groups' lines must not interleave.
+        std::cout << line + "\n" << std::flush;
+      };
+
       std::vector<Lab::TestResult> results;
-      const auto tests = Lab::test_programme(suite, first_seed);
+      // A test's error, kept while the other groups finish theirs: a group
+      // that threw on its own would leave the others waiting for it.
+      std::string error;
       for (unsigned int i = 0; i < tests.size(); ++i)
         {
-          const auto                 &test   = tests[i];
-          const std::filesystem::path folder = report / test.name;
-          const std::string           run_file =
-            std::filesystem::absolute(folder / "run.prm").string();
-          if (root)
+          if (!groups.runs(i) || !error.empty())
+            continue;
+          const auto &test = tests[i];
+          try
             {
-              std::filesystem::create_directories(folder);
-              std::ofstream(run_file) << Lab::test_parameters(
-                test,
-                suite,
-                suite_file,
-                std::filesystem::absolute(folder).string());
-              std::cout << "\n=== test " << i + 1 << " of " << tests.size()
-                        << ": " << test.name << " (" << run_file << ")\n";
+              if (groups.leads())
+                say("\n=== test " + std::to_string(i + 1) + " of " +
+                    std::to_string(tests.size()) + ": " + test.name +
+                    groups.description() + " (" + run_file(test) + ")");
+              const RunProgress progress =
+                suite.resume ?
+                  run_progress(ParameterFile(run_file(test)), groups.group()) :
+                  RunProgress();
+              if (groups.leads() && suite.resume)
+                say("=== " + test.name + ": " +
+                    (progress.state == RunProgress::State::finished ?
+                       "done before, its results are read back" :
+                     progress.state == RunProgress::State::stopped ?
+                       "stopped before, resumed from its checkpoint" :
+                       "run anew (" + progress.note + ")"));
+              if (progress.state != RunProgress::State::finished)
+                run_run(ParameterFile(run_file(test)),
+                        progress.state == RunProgress::State::stopped,
+                        groups.group(),
+                        !groups.side_by_side());
+              if (groups.leads())
+                {
+                  const auto         r = measure_test(test);
+                  std::ostringstream line;
+                  line << "=== " << test.name << ": "
+                       << (r.peak_found ? "peak " : "no peak; largest ")
+                       << r.largest_stress * 1e-6 << " MPa";
+                  say(line.str());
+                  if (!groups.side_by_side())
+                    {
+                      results.push_back(r);
+                      // A long suite never loses what it measured.
+                      std::ofstream csv(report / "results.csv");
+                      Lab::write_results_csv(csv, results);
+                    }
+                }
             }
-          MPI_Barrier(communicator);
-          const RunProgress progress = suite.resume ?
-                                         run_progress(ParameterFile(run_file)) :
-                                         RunProgress();
-          if (root && suite.resume)
-            std::cout << "=== " << test.name << ": "
-                      << (progress.state == RunProgress::State::finished ?
-                            "done before, its results are read back" :
-                          progress.state == RunProgress::State::stopped ?
-                            "stopped before, resumed from its checkpoint" :
-                            "run anew (" + progress.note + ")")
-                      << "\n";
-          if (progress.state != RunProgress::State::finished)
-            run_run(ParameterFile(run_file),
-                    progress.state == RunProgress::State::stopped);
+          catch (const InputError &e)
+            {
+              if (!groups.side_by_side())
+                throw;
+              error = "test " + test.name + ": " + e.what();
+            }
+          catch (const std::exception &e)
+            {
+              if (!groups.side_by_side())
+                throw;
+              error = "internal error in test " + test.name + ": " + e.what();
+            }
+        }
+      if (groups.side_by_side())
+        {
+          for (const auto &message :
+               dealii::Utilities::MPI::all_gather(world, error))
+            if (!message.empty())
+              throw InputError(message);
           if (root)
             {
-              const bool disc =
-                test.kind == Lab::TestSpecification::Kind::brazilian;
-              const auto curve =
-                Lab::read_curve((folder / "statistics.csv").string(), disc);
-              results.push_back(
-                Lab::measure(test, curve, suite.crack_initiation_threshold));
-              const auto &r = results.back();
-              std::cout << "=== " << test.name << ": "
-                        << (r.peak_found ? "peak " : "no peak; largest ")
-                        << r.largest_stress * 1e-6 << " MPa\n";
-              // A long suite never loses what it measured.
+              for (const auto &test : tests)
+                results.push_back(measure_test(test));
               std::ofstream csv(report / "results.csv");
               Lab::write_results_csv(csv, results);
             }

@@ -112,6 +112,18 @@ namespace grainczm
                         "Where report.md, results.csv/json, the plots and "
                         "one folder per test (its run.prm and results) go.");
       prm.declare_entry(
+        "Processes per test",
+        "0",
+        Patterns::Integer(0),
+        "0: every test runs on all the suite's MPI processes, one test after "
+        "the other. n > 0: the processes form groups of n, and the groups "
+        "run different tests side by side (test i on group i mod the number "
+        "of groups); the number of processes must be a multiple of n. On "
+        "small specimens, and for the implicit solver, whose direct solves "
+        "scale poorly, 1 is the fastest. A test's results depend on its "
+        "process count in the last digits, and after a crack run sometimes "
+        "more (doc/lab.md).");
+      prm.declare_entry(
         "Resume",
         "false",
         Patterns::Bool(),
@@ -119,8 +131,7 @@ namespace grainczm
         "with the same parameters is not run again (its results are read "
         "back), one stopped on the way goes on from its checkpoint "
         "(Run/Resume), the others run anew; so a long suite can be spread "
-        "over several sessions, and a report redrawn without rerunning. "
-        "Explicit tests only: the implicit solver writes no checkpoint.");
+        "over several sessions, and a report redrawn without rerunning.");
       prm.leave_subsection();
     }
 
@@ -147,8 +158,9 @@ namespace grainczm
       n_steps = prm.get_integer("Number of steps");
       crack_initiation_threshold =
         prm.get_double("Crack initiation threshold (% of points)") / 100;
-      report_directory = prm.get("Report directory");
-      resume           = prm.get_bool("Resume");
+      report_directory   = prm.get("Report directory");
+      resume             = prm.get_bool("Resume");
+      processes_per_test = prm.get_integer("Processes per test");
       prm.leave_subsection();
       if (n_realizations == 0)
         throw InputError("Suite/Number of realizations = 0: at least one "

@@ -1330,8 +1330,12 @@ namespace grainczm
         {
           relaxation_force.reinit(external_force);
           relaxation_ghost.reinit(force_ghost);
-          committed_dashpot.assign(points.size(), Tensor<1, dim>());
-          trial_dashpot = committed_dashpot;
+          // (A state read from a checkpoint brings its dashpots along.)
+          if (committed_dashpot.size() != points.size())
+            {
+              committed_dashpot.assign(points.size(), Tensor<1, dim>());
+              trial_dashpot = committed_dashpot;
+            }
         }
     }
 

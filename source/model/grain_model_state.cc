@@ -162,8 +162,10 @@ namespace grainczm
                            "corrupt: " +
                            error.what() + ").");
         }
-      // The platen's prescribed values follow the restored position.
+      // The platen's prescribed values follow the restored position; the
+      // dashpots of a relaxation in progress get their force vectors.
       set_platen_shortening(current_shortening);
+      set_relaxation_factor(relaxation_factor);
     }
 
     // The members defined here only (the class is instantiated in

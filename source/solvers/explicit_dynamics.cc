@@ -2,6 +2,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <grainczm/base/exceptions.h>
+#include <grainczm/model/vector_entries.h>
 #include <grainczm/solvers/explicit_dynamics.h>
 
 #include <Epetra_Map.h>
@@ -370,24 +371,13 @@ namespace grainczm
       return report;
     }
 
-    namespace
-    {
-      std::vector<double>
-      local_entries(const Model::VectorType &vector)
-      {
-        const double      *values = vector.trilinos_vector()[0];
-        const unsigned int n      = vector.trilinos_vector().MyLength();
-        return std::vector<double>(values, values + n);
-      }
-    } // namespace
-
     template <int dim>
     void
     ExplicitDynamics<dim>::write_state(std::ostream &out) const
     {
       boost::archive::binary_oarchive archive(out);
-      const std::vector<double>       displacement = local_entries(u),
-                                v                  = local_entries(velocity);
+      const std::vector<double>       displacement = Model::owned_entries(u),
+                                v = Model::owned_entries(velocity);
       archive << displacement << v << dt << current_time << platen
               << damping_energy << last_ratio << last_kinetic << steps
               << report;
@@ -412,16 +402,8 @@ namespace grainczm
                            "corrupt: " +
                            error.what() + ").");
         }
-      const std::size_t n = free_mask.size();
-      if (displacement.size() != n || v.size() != n)
-        throw InputError("'" + source + "' holds " +
-                         std::to_string(displacement.size()) +
-                         " displacements for this process, the model " +
-                         std::to_string(n) + ": it belongs to another run.");
-      std::copy(displacement.begin(),
-                displacement.end(),
-                u.trilinos_vector()[0]);
-      std::copy(v.begin(), v.end(), velocity.trilinos_vector()[0]);
+      Model::restore_owned_entries(displacement, u, source, "displacements");
+      Model::restore_owned_entries(v, velocity, source, "velocities");
       model.set_platen_shortening(platen);
     }
 

@@ -558,6 +558,17 @@ namespace grainczm
     PathFollowing<dim>::advance(Model::VectorType   &u,
                                 dealii::TimerOutput *timer)
     {
+      const PathStep step = advance_step(u, timer);
+      if (step.converged)
+        relaxation_work += step.relaxation_dissipation;
+      return step;
+    }
+
+    template <int dim>
+    PathStep
+    PathFollowing<dim>::advance_step(Model::VectorType   &u,
+                                     dealii::TimerOutput *timer)
+    {
       if (parameters.damage_integration ==
           PathFollowingParameters::DamageIntegration::impl_ex)
         return advance_impl_ex(u, timer);

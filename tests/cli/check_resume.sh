@@ -46,6 +46,6 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   NR == 4 && $c["points_intact"] >= 1456 { exit 1 }' "$stopped/statistics.csv" ||
   fail "no interface had cracked by stage 3: the test would not test the history"
 # (`grainczm resume` is `run` with Run/Resume = true.)
-expect_error "ended at stage 6; there is nothing to resume" \
+expect_error "ended at stage \\(explicit\\) or step \\(implicit\\) 6; there is nothing to resume" \
   mpirun --oversubscribe -np 2 "$grainczm" resume "$prm/run_resume_first.prm"
 echo "resumed run identical to the straight one: $(wc -l < "$stopped/statistics.csv") lines"

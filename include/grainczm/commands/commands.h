@@ -1,6 +1,7 @@
 #ifndef grainczm_commands_commands_h
 #define grainczm_commands_commands_h
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
 #include <string>
@@ -60,6 +61,14 @@ namespace grainczm
     /// `run`, as with Run/Resume = true if @p resume.
     void
     run_run(const ParameterFile &file, const bool resume);
+    /// The same on the processes of @p communicator only (a suite runs its
+    /// tests side by side on groups of processes); @p console: echo the
+    /// log to standard output (it always goes to the run's log.txt).
+    void
+    run_run(const ParameterFile &file,
+            const bool           resume,
+            const MPI_Comm       communicator,
+            const bool           console);
     /// `resume`: run_run(file, true).
     void
     run_resume(const ParameterFile &file);
@@ -80,6 +89,9 @@ namespace grainczm
     /// one that cannot be read counts as none.
     RunProgress
     run_progress(const ParameterFile &file);
+    /// The same, collective over @p communicator.
+    RunProgress
+    run_progress(const ParameterFile &file, const MPI_Comm communicator);
 
     /// `suite`: the seed's test programme and the report (doc/lab.md).
     void

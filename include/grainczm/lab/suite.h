@@ -41,6 +41,8 @@ namespace grainczm
       std::string         report_directory;
       /// Reuse finished tests and resume stopped ones (explicit solver).
       bool resume = false;
+      /// Size of the process groups that run tests side by side; 0: all.
+      unsigned int processes_per_test = 0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

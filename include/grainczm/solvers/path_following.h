@@ -8,6 +8,7 @@
 #include <grainczm/solvers/newton.h>
 #include <grainczm/solvers/viscous_loading.h>
 
+#include <iosfwd>
 #include <sstream>
 #include <string>
 
@@ -170,9 +171,43 @@ namespace grainczm
       void
       set_displacement_increment(const double increment);
 
+      /// The platen shortening of the last accepted step [m].
+      double
+      load_factor() const;
+      /// What the dashpots of the relaxation steps dissipated so far [J/m].
+      double
+      relaxation_dissipation() const;
+
+      /**
+       * The solver's state for a checkpoint (with the model's,
+       * GrainModel::write_state()): this process's entries of the committed
+       * displacement @p u and of the last increment (the predictor), the
+       * platen position, the constraint in force and its increments, the
+       * IMPL-EX step fraction and relaxation factor, the viscous loading's
+       * count and the reactions so far. A run resumed from it takes the
+       * same steps as the run that wrote it (with the direct solver; the
+       * iterative one rebuilds its preconditioner on resuming).
+       */
+      void
+      write_state(std::ostream &out, const Model::VectorType &u) const;
+      /// Restores what write_state() wrote, @p u among it; throws
+      /// InputError naming @p source if it does not fit this model.
+      void
+      read_state(std::istream      &in,
+                 const std::string &source,
+                 Model::VectorType &u);
+
 
     private:
       using Constraint = PathFollowingParameters::Constraint;
+
+      /// advance() without the bookkeeping of what all steps sum up.
+      PathStep
+      advance_step(Model::VectorType &u, dealii::TimerOutput *timer);
+      /// write_state() and read_state() in one (boost serialization).
+      template <class Archive>
+      void
+      transfer_state(Archive &archive);
 
       /// Newton under displacement control to lambda + @p increment; why it
       /// failed, or empty.
@@ -270,6 +305,8 @@ namespace grainczm
       double         committed_reaction = 0.;
       double         peak_reaction      = 0.;
       unsigned int   n_accepted         = 0;
+      /// Summed over the accepted steps [J/m].
+      double relaxation_work = 0.;
     };
   } // namespace Solvers
 } // namespace grainczm

@@ -76,6 +76,14 @@ namespace grainczm
       void
       platen_step_accepted();
 
+      /// Checkpoints (boost serialization): the count, not the parameters.
+      template <class Archive>
+      void
+      serialize(Archive &archive, const unsigned int)
+      {
+        archive &last_spell &steps_left;
+      }
+
     private:
       unsigned int first_spell;
       double       imbalance_bound;
