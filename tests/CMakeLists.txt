@@ -280,4 +280,4 @@ add_test(NAME cli.resume_implicit_same_steps
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.resume_implicit_same_steps PROPERTIES
   PASS_REGULAR_EXPRESSION "resumed implicit run identical to the straight one: 101 lines"
-  PROCESSORS 2 RESOURCE_LOCK output/test_resume_implicit)
+  RESOURCE_LOCK output/test_resume_implicit)

@@ -124,8 +124,9 @@ namespace grainczm
             Patterns::Bool(),
             "Continue the run whose checkpoint is in Output directory "
             "instead of starting anew; statistics, log and snapshots go on "
-            "where it stopped, and the stages (explicit) or steps (implicit, "
-            "with the direct solver) come out as they would have in one run. "
+            "where it stopped, and the stages (explicit) or steps (implicit: on "
+            "one process with the direct solver; MUMPS on several is not "
+            "bitwise repeatable) come out as they would have in one run. "
             "Every parameter but Run/Maximum steps, Run/Checkpoint every (stages), Run/Resume and "
             "Suite/Resume must be the checkpoint's, and so must the number "
             "of MPI processes.");

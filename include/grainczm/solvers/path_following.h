@@ -185,8 +185,10 @@ namespace grainczm
        * platen position, the constraint in force and its increments, the
        * IMPL-EX step fraction and relaxation factor, the viscous loading's
        * count and the reactions so far. A run resumed from it takes the
-       * same steps as the run that wrote it (with the direct solver; the
-       * iterative one rebuilds its preconditioner on resuming).
+       * same steps as the run that wrote it (on one process with the
+       * direct solver: MUMPS on several schedules its work dynamically and
+       * is not bitwise repeatable; the iterative solver rebuilds its
+       * preconditioner on resuming).
        */
       void
       write_state(std::ostream &out, const Model::VectorType &u) const;
