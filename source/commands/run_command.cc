@@ -124,12 +124,12 @@ namespace grainczm
             Patterns::Bool(),
             "Continue the run whose checkpoint is in Output directory "
             "instead of starting anew; statistics, log and snapshots go on "
-            "where it stopped, and the stages (explicit) or steps (implicit: on "
-            "one process with the direct solver; MUMPS on several is not "
+            "where it stopped, and the stages (explicit) or steps (implicit: "
+            "on one process with the direct solver; MUMPS on several is not "
             "bitwise repeatable) come out as they would have in one run. "
-            "Every parameter but Run/Maximum steps, Run/Checkpoint every (stages), Run/Resume and "
-            "Suite/Resume must be the checkpoint's, and so must the number "
-            "of MPI processes.");
+            "Every parameter but Run/Maximum steps, Run/Checkpoint every "
+            "(stages), Run/Resume and Suite/Resume must be the checkpoint's, "
+            "and so must the number of MPI processes.");
           prm.declare_entry("Output directory",
                             "output/run",
                             Patterns::DirectoryName(),
