@@ -84,9 +84,8 @@ namespace grainczm
       } state = State::none;
       std::string note; ///< why none
     };
-    /// Collective. Reads the checkpoint's record only (explicit runs; the
-    /// implicit solver writes none); a checkpoint of other parameters or
-    /// one that cannot be read counts as none.
+    /// Collective. Reads the checkpoint's record only; a checkpoint of
+    /// other parameters or one that cannot be read counts as none.
     RunProgress
     run_progress(const ParameterFile &file);
     /// The same, collective over @p communicator.
