@@ -279,5 +279,5 @@ add_test(NAME cli.resume_implicit_same_steps
           ${CMAKE_SOURCE_DIR}/tests/cli
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.resume_implicit_same_steps PROPERTIES
-  PASS_REGULAR_EXPRESSION "resumed implicit run identical to the straight one: 101 lines"
+  PASS_REGULAR_EXPRESSION "resumed implicit run identical to the straight one: 111 lines"
   RESOURCE_LOCK output/test_resume_implicit)

@@ -329,6 +329,8 @@ TEST(PathFollowing, RelaxationCarriesTheBarOverItsSnapBackInEnergyBalance)
   parameters.constraint = Constraint::displacement;
   parameters.damage_integration =
     Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
+  parameters.relaxation_damage =
+    Solvers::PathFollowingParameters::RelaxationDamage::extrapolated;
   std::vector<double> balance_errors;
   for (const double target : {0.05, 0.0125})
     {
@@ -392,6 +394,88 @@ TEST(PathFollowing, RelaxationCarriesTheBarOverItsSnapBackInEnergyBalance)
   // The balance's error is IMPL-EX's: it falls with the target (measured:
   // 2.9 % and 1.35 % at 0.05 and 0.0125).
   EXPECT_LT(balance_errors[1], 0.75 * balance_errors[0]);
+}
+
+// The same bar with lagged relaxation damage: each relaxation step holds
+// the committed damage, whatever its error, so the snap-back is crossed
+// in fewer steps. The interfaces still book the law's work to separation;
+// the dashpots and the lag take what the bar releases beyond it, and since
+// the lag's work is booked, the platen work balances interfaces, dashpots
+// and lag far closer than IMPL-EX's error alone allows.
+TEST(PathFollowing, LaggedRelaxationCrossesTheSnapBackInEnergyBalance)
+{
+  Solvers::PathFollowingParameters parameters;
+  parameters.constraint = Constraint::displacement;
+  parameters.damage_integration =
+    Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
+  parameters.relaxation_damage =
+    Solvers::PathFollowingParameters::RelaxationDamage::lagged;
+  const BarRun extrapolated = [] {
+    Solvers::PathFollowingParameters p;
+    p.constraint = Constraint::displacement;
+    p.damage_integration =
+      Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
+    p.relaxation_damage =
+      Solvers::PathFollowingParameters::RelaxationDamage::extrapolated;
+    return pull_bar(p, 2e-5, 3000);
+  }();
+  const BarRun run = pull_bar(parameters, 2e-5, 3000);
+  ASSERT_TRUE(run.finished);
+  unsigned int peak = 0, first_relaxing = 0, last_relaxing = 0;
+  for (unsigned int i = 0; i < run.stress.size(); ++i)
+    {
+      if (run.stress[i] > run.stress[peak])
+        peak = i;
+      if (run.relaxing[i])
+        {
+          if (first_relaxing == 0)
+            first_relaxing = i;
+          last_relaxing = i;
+        }
+    }
+  ASSERT_GT(first_relaxing, peak);
+  const double sigma_p  = run.stress[peak];
+  const double held     = a * (sigma_p * sigma_p * 2 * a / (2 * E_plane) +
+                           euler_e2_minus_2e() * f_t * f_t / k_n);
+  const double released = held - run.work_to_separation;
+  const double added    = sigma_p * a *
+                       (run.end_displacement[last_relaxing] -
+                        run.end_displacement[first_relaxing - 1]);
+  const double balance_error =
+    (run.external_work - run.dissipated - run.relaxation_dissipation) /
+    run.external_work;
+  const double extrapolated_error =
+    (extrapolated.external_work - extrapolated.dissipated -
+     extrapolated.relaxation_dissipation) /
+    extrapolated.external_work;
+  std::cout << "Lagged: " << run.stress.size() << " steps, "
+            << run.relaxation_steps
+            << " relaxing (extrapolated: " << extrapolated.relaxation_steps
+            << "); peak " << sigma_p / f_t << " f_t; platen work "
+            << run.external_work << " J/m = interfaces " << run.dissipated
+            << " (law's " << run.work_to_separation << ") + dashpots and lag "
+            << run.relaxation_dissipation << " (released at the peak "
+            << released << ", platen work while relaxing " << added
+            << "), error " << balance_error << " (extrapolated "
+            << extrapolated_error << ")" << std::endl;
+  // The loading is the extrapolated run's up to the peak.
+  EXPECT_EQ(first_relaxing, [&] {
+    for (unsigned int i = 0; i < extrapolated.relaxing.size(); ++i)
+      if (extrapolated.relaxing[i])
+        return i;
+    return 0u;
+  }());
+  EXPECT_LT(run.relaxation_steps, extrapolated.relaxation_steps);
+  EXPECT_LT(std::abs(run.stress.back()), 1e-6 * f_t);
+  EXPECT_NEAR(run.dissipated,
+              run.work_to_separation,
+              0.01 * run.work_to_separation);
+  EXPECT_GT(run.relaxation_dissipation, 0.9 * released);
+  // (Measured 1.09: the first relaxation step also books what the peak
+  // step's held tractions, the secant through the peak, worked beyond the
+  // law's.)
+  EXPECT_LT(run.relaxation_dissipation, 1.15 * (released + added));
+  EXPECT_LT(std::abs(balance_error), 0.25 * std::abs(extrapolated_error));
 }
 
 TEST(PathFollowing, CrisfieldArcLengthFollowsTheSameCurve)
@@ -512,6 +596,9 @@ TEST(PathFollowing, BadParametersAreNamed)
             "");
   // A misspelt constraint is refused by the pattern, with the choices.
   EXPECT_THROW(parse("subsection Path following\n set Constraint = arc\nend\n"),
+               std::exception);
+  EXPECT_THROW(parse("subsection Path following\n set Relaxation damage = "
+                     "fast\nend\n"),
                std::exception);
 }
 

@@ -921,8 +921,13 @@ namespace grainczm
                   << result.step_error << "]";
               if (result.relaxation_factor > 0)
                 log << "  [relaxation: dashpots " << result.relaxation_factor
-                    << " x interface stiffness, carrying " << result.imbalance
-                    << " of the reactions]";
+                    << " x interface stiffness, "
+                    << (path_parameters.relaxation_damage ==
+                            Solvers::PathFollowingParameters::RelaxationDamage::
+                              lagged ?
+                          "out of balance " :
+                          "carrying ")
+                    << result.imbalance << " of the reactions]";
             }
           log << "\n";
           log.flush();
@@ -945,9 +950,13 @@ namespace grainczm
             save(false);
         }
       if (solver.relaxation_dissipation() > 0)
-        log << "Relaxation steps: their dashpots dissipated "
-            << solver.relaxation_dissipation() << " J/m, against "
-            << model.dissipated_energy()
+        log << "Relaxation steps: their dashpots "
+            << (path_parameters.relaxation_damage ==
+                    Solvers::PathFollowingParameters::RelaxationDamage::lagged ?
+                  "and lagged damage " :
+                  "")
+            << "dissipated " << solver.relaxation_dissipation()
+            << " J/m, against " << model.dissipated_energy()
             << " J/m dissipated by the interfaces.\n";
       log << "Done: " << step << " steps in " << wall_before + timer.wall_time()
           << " s; results in " << out.string() << "\n";

@@ -170,6 +170,18 @@ namespace grainczm
         "specimens, where some crack runs all the time, a relaxation at the "
         "shortest step hardly ends. Needs Viscous loading imbalance > 0. "
         "Experimental (doc/path_following.md).");
+      prm.declare_entry(
+        "Relaxation damage",
+        "lagged",
+        Patterns::Selection("extrapolated|lagged"),
+        "impl-ex: the damage a relaxation step holds. extrapolated: as a "
+        "platen step, from the last step's growth, with the dashpots "
+        "stiffened until the step errs by at most Relaxation step error. "
+        "lagged: the committed damage, whatever the step's error (a held "
+        "damage never above the law's cannot run ahead of it); the "
+        "dashpots only stiffen where Newton fails, and a relaxation ends "
+        "once the force the law's damage leaves out of balance is below "
+        "Relaxation tolerance of the reactions (doc/path_following.md).");
       prm.leave_subsection();
     }
 
@@ -204,6 +216,9 @@ namespace grainczm
       viscous_loading_imbalance = prm.get_double("Viscous loading imbalance");
       load_in_every_relaxation  = prm.get_bool("Load in every relaxation");
       relaxation_step_error     = prm.get_double("Relaxation step error");
+      relaxation_damage         = prm.get("Relaxation damage") == "lagged" ?
+                                    RelaxationDamage::lagged :
+                                    RelaxationDamage::extrapolated;
       prm.leave_subsection();
       if (damage_integration == DamageIntegration::impl_ex)
         {
@@ -831,9 +846,20 @@ namespace grainczm
         viscous_loading.loading(last_imbalance, last_relaxation > 0);
       // The step error a relaxation step may make (Relaxation step error;
       // 0: Target step error).
+      // Lagged: the step holds the committed damage, which is never above
+      // the law's at the converged jumps, so a long step cannot make
+      // damage that the law would not; it only lags, and the next step
+      // catches up. Its error only needs a loose bound (by default a
+      // point may lose up to twice its strength in a step): beyond, a
+      // crack run breaks so much at once that Newton finds no way back to
+      // equilibrium (seen past the quick UCS's peak: 47 % of the
+      // reactions out of balance after a step that erred by 8.8).
+      const bool lagged = parameters.relaxation_damage ==
+                          PathFollowingParameters::RelaxationDamage::lagged;
       const double target = parameters.relaxation_step_error > 0 ?
                               parameters.relaxation_step_error :
-                              parameters.target_step_error;
+                            lagged ? 1. :
+                                     parameters.target_step_error;
       double       increment =
         std::copysign(load ? step_fraction * std::abs(displacement_increment) :
                              shortest,
@@ -855,10 +881,10 @@ namespace grainczm
                                increment,
                                step,
                                timer,
-                               last_relaxation > 0 ?
+                               lagged || !(last_relaxation > 0) ?
+                                 0. :
                                  std::min(2.,
-                                          last_relaxation / relaxation_factor) :
-                                 0.);
+                                          last_relaxation / relaxation_factor));
           const bool too_far = failure.empty() && step.step_error > 2 * target;
           // A loading step after which the dashpots carry more than twice
           // the bound: shorter, with the same dashpots.
@@ -898,19 +924,37 @@ namespace grainczm
                 << growth << " times stiffer\n";
           relaxation_factor = std::min(stiffest, relaxation_factor * growth);
         }
-      step.constraint             = Constraint::displacement;
-      step.relaxation_factor      = relaxation_factor;
-      step.imbalance              = model.relaxation_imbalance();
-      step.relaxation_dissipation = model.trial_relaxation_dissipation();
+      step.constraint        = Constraint::displacement;
+      step.relaxation_factor = relaxation_factor;
+      step.imbalance         = model.relaxation_imbalance();
+      // Lagged, the interfaces are stiffer in the step than the law: the
+      // work of the held tractions beyond the law's is lost to the lag,
+      // as the dashpots' is to them.
+      step.relaxation_dissipation =
+        model.trial_relaxation_dissipation() +
+        (lagged ? model.trial_damage_lag_work() : 0.);
       accept(u, trial, step);
-      // Softer dashpots after steps well within the error: the jumps then
-      // move further per step, and the relaxation ends sooner.
-      // (At most halved: softer by more, the next step's extrapolation,
-      // in proportion, errs too much and is redone.)
-      relaxation_factor =
-        std::max(softest,
-                 relaxation_factor *
-                   std::clamp(step.step_error / target, 0.5, 4.));
+      if (lagged)
+        {
+          // What the step left out of balance: the dashpots' force and the
+          // difference between the held damage and the law's, both in the
+          // residual of the committed state without dashpots.
+          step.imbalance = out_of_balance(u);
+          last_imbalance = step.imbalance;
+          // Halved after a step that Newton took easily, so they fade once
+          // it no longer needs them; kept after a hard one.
+          if (step.iterations <= parameters.optimal_iterations)
+            relaxation_factor = std::max(softest, relaxation_factor / 2);
+        }
+      else
+        // Softer dashpots after steps well within the error: the jumps
+        // then move further per step, and the relaxation ends sooner.
+        // (At most halved: softer by more, the next step's extrapolation,
+        // in proportion, errs too much and is redone.)
+        relaxation_factor =
+          std::max(softest,
+                   relaxation_factor *
+                     std::clamp(step.step_error / target, 0.5, 4.));
       // (A relaxation step of a viscous-loading spell never ends it; only
       // those that moved the platen count towards the spell's length, so a
       // spell whose platen waits for its dashpots still loads as far.)
@@ -918,14 +962,26 @@ namespace grainczm
       viscous_loading.relaxation_step_accepted(load);
       if (!in_spell && step.imbalance < parameters.relaxation_tolerance)
         {
-          notes << "relaxation ends: the dashpots carry " << step.imbalance
-                << " of the reactions; platen steps again\n";
+          notes << "relaxation ends: "
+                << (lagged ? "the law's out-of-balance force is " :
+                             "the dashpots carry ")
+                << step.imbalance << " of the reactions; platen steps again\n";
           relaxation_factor = 0.;
           model.set_relaxation_factor(0.);
           step_fraction = parameters.minimum_step_fraction;
         }
       step.notes = notes.str();
       return step;
+    }
+
+    template <int dim>
+    double
+    PathFollowing<dim>::out_of_balance(const Model::VectorType &u)
+    {
+      // The committed jumps: the dashpots' force vanishes, and the held
+      // damage is the committed one, which is the law's at these jumps.
+      model.assemble(u, false);
+      return model.right_hand_side().l2_norm() / model.force_scale();
     }
 
     template class PathFollowing<2>;

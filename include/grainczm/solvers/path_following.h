@@ -100,6 +100,19 @@ namespace grainczm
       /// IMPL-EX: the step error of relaxation steps (0: Target step
       /// error; experimental, doc/path_following.md) [-].
       double relaxation_step_error = 0.;
+      /// IMPL-EX: how a relaxation step holds the damage. extrapolated: as
+      /// a platen step, from the last step's growth, with the dashpots
+      /// stiffened until the step's error is within the target. lagged:
+      /// at the committed damage, whatever the step's error; the dashpots
+      /// only stiffen where Newton fails, and a relaxation ends once the
+      /// law's own out-of-balance force (held against the law's damage
+      /// at the converged jumps) is below Relaxation tolerance
+      /// (doc/path_following.md).
+      enum class RelaxationDamage
+      {
+        extrapolated,
+        lagged
+      } relaxation_damage = RelaxationDamage::lagged;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -255,6 +268,12 @@ namespace grainczm
       relax(Model::VectorType   &u,
             std::ostringstream  &notes,
             dealii::TimerOutput *timer);
+
+      /// The residual of the committed state u, without dashpots and with
+      /// the law's damage, over the force scale: what a lagged relaxation
+      /// step left out of balance. (It reassembles the model at u.)
+      double
+      out_of_balance(const Model::VectorType &u);
 
       /// Bordered Newton under the dissipation or Crisfield constraint.
       bool
