@@ -172,7 +172,7 @@ namespace grainczm
         "Experimental (doc/path_following.md).");
       prm.declare_entry(
         "Relaxation damage",
-        "lagged",
+        "extrapolated",
         Patterns::Selection("extrapolated|lagged"),
         "impl-ex: the damage a relaxation step holds. extrapolated: as a "
         "platen step, from the last step's growth, with the dashpots "
@@ -336,14 +336,15 @@ namespace grainczm
                                            const double         increment,
                                            PathStep            &step,
                                            dealii::TimerOutput *timer,
-                                           const double extrapolation_ratio)
+                                           const double extrapolation_ratio,
+                                           const bool   predict)
     {
       // Predictor: the last increment scaled to this one, if that was a
       // displacement step too (after a snap-back it may point backwards).
-      if (last_load_increment != 0. &&
+      if (predict && last_load_increment != 0. &&
           last_constraint == Constraint::displacement)
         trial.add(increment / last_load_increment, last_increment);
-      else if (n_accepted == 0)
+      else if (predict && n_accepted == 0)
         model.homogeneous_compression(increment, trial);
       model.set_platen_shortening(lambda + increment);
       const bool impl_ex = parameters.damage_integration ==
@@ -845,7 +846,7 @@ namespace grainczm
       const bool load =
         viscous_loading.loading(last_imbalance, last_relaxation > 0);
       // The step error a relaxation step may make (Relaxation step error;
-      // 0: Target step error).
+      // 0: Target step error, or 1 when lagged).
       // Lagged: the step holds the committed damage, which is never above
       // the law's at the converged jumps, so a long step cannot make
       // damage that the law would not; it only lags, and the next step
@@ -860,14 +861,24 @@ namespace grainczm
                               parameters.relaxation_step_error :
                             lagged ? 1. :
                                      parameters.target_step_error;
-      double       increment =
-        std::copysign(load ? step_fraction * std::abs(displacement_increment) :
-                             shortest,
-                      displacement_increment);
+      // (Lagged, the step error says how fast the damage lags, not how far
+      // the platen may go; the law's out-of-balance force after the last
+      // step says that.)
+      const double loading_step =
+        lagged ? std::max(shortest, lagged_loading_step) :
+                 step_fraction * std::abs(displacement_increment);
+      double increment =
+        std::copysign(load ? loading_step : shortest, displacement_increment);
       // Beyond these the dashpots hold the interfaces rigid, or no longer
       // act.
       const double stiffest = 1e6 * parameters.relaxation_factor,
                    softest  = 1e-6 * parameters.relaxation_factor;
+      // After a Newton failure the same dashpots are tried once more from
+      // the committed state instead of the last step's increment: in a
+      // collapse that increment moves the jumps far against the dashpots
+      // (relative residuals of 3 to 10^5 at the start, seen past the
+      // quick UCS's peak).
+      bool predict = true;
       for (;;)
         {
           model.set_relaxation_factor(relaxation_factor);
@@ -884,7 +895,8 @@ namespace grainczm
                                lagged || !(last_relaxation > 0) ?
                                  0. :
                                  std::min(2.,
-                                          last_relaxation / relaxation_factor));
+                                          last_relaxation / relaxation_factor),
+                               predict);
           const bool too_far = failure.empty() && step.step_error > 2 * target;
           // A loading step after which the dashpots carry more than twice
           // the bound: shorter, with the same dashpots.
@@ -913,6 +925,14 @@ namespace grainczm
               step.notes     = notes.str();
               step.converged = false;
               return step;
+            }
+          if (lagged && !too_far && predict)
+            {
+              notes << "relaxation: " << failure << " with factor "
+                    << relaxation_factor
+                    << "; again from the committed state\n";
+              predict = false;
+              continue;
             }
           const double growth =
             too_far ? std::max(2., step.step_error / target) : 4.;
@@ -945,6 +965,18 @@ namespace grainczm
           // it no longer needs them; kept after a hard one.
           if (step.iterations <= parameters.optimal_iterations)
             relaxation_factor = std::max(softest, relaxation_factor / 2);
+          // A loading step: the next one as long as keeps the
+          // out-of-balance force at the bound, at most doubling.
+          lagged_loading_step =
+            load && step.imbalance > 0 ?
+              std::clamp(std::abs(increment) *
+                           std::clamp(parameters.viscous_loading_imbalance /
+                                        step.imbalance,
+                                      0.5,
+                                      2.),
+                         shortest,
+                         std::abs(displacement_increment)) :
+              shortest;
         }
       else
         // Softer dashpots after steps well within the error: the jumps

@@ -112,7 +112,7 @@ namespace grainczm
       {
         extrapolated,
         lagged
-      } relaxation_damage = RelaxationDamage::lagged;
+      } relaxation_damage = RelaxationDamage::extrapolated;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -234,7 +234,8 @@ namespace grainczm
                          const double         increment,
                          PathStep            &step,
                          dealii::TimerOutput *timer,
-                         const double         extrapolation_ratio = -1.);
+                         const double         extrapolation_ratio = -1.,
+                         const bool           predict             = true);
 
       /// One step under IMPL-EX: a platen step whose length the step error
       /// controls, or, where none finds an equilibrium within the error, a
@@ -318,8 +319,15 @@ namespace grainczm
       double relaxation_factor = 0.;
       double last_relaxation   = 0.;
       /// IMPL-EX: the dashpots' share of the reactions after the last
-      /// accepted step (GrainModel::relaxation_imbalance()).
+      /// accepted step (GrainModel::relaxation_imbalance()); with lagged
+      /// relaxation damage, after a relaxation step, the law's
+      /// out-of-balance force (out_of_balance()).
       double last_imbalance = 0.;
+      /// IMPL-EX, lagged relaxation damage: the platen step of a
+      /// relaxation step that loads, held to what keeps the law's
+      /// out-of-balance force at Viscous loading imbalance (0: the
+      /// shortest step) [m].
+      double lagged_loading_step = 0.;
       /// IMPL-EX: the spells of relaxation steps whose platen step is the
       /// error-controlled one instead of the shortest (see relax()).
       ViscousLoading viscous_loading;
