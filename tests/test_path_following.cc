@@ -317,6 +317,66 @@ TEST(PathFollowing, ImplExCrossesTheSnapBackAndDissipatesTheLawsWork)
   EXPECT_LT(overshoots[1], 0.75 * overshoots[0]);
 }
 
+namespace
+{
+  /// What a bar run that relaxed over its snap-back holds at its peak
+  /// sigma_p (sigma_p^2 / (2 E') in its volume 2a x a and the pre-peak's
+  /// work in the crack), what of it the law does not take (released), what
+  /// the platen adds while the bar relaxes (at most sigma_p a times the
+  /// platen's motion then), and how far the platen work is from the
+  /// interfaces' and the relaxation's.
+  struct SnapBackEnergy
+  {
+    double       sigma_p = 0., released = 0., added = 0., balance_error = 0.;
+    unsigned int peak = 0, first_relaxing = 0;
+  };
+
+  SnapBackEnergy
+  snap_back_energy(const BarRun &run)
+  {
+    SnapBackEnergy energy;
+    unsigned int   last_relaxing = 0;
+    for (unsigned int i = 0; i < run.stress.size(); ++i)
+      {
+        if (run.stress[i] > run.stress[energy.peak])
+          energy.peak = i;
+        if (run.relaxing[i])
+          {
+            if (energy.first_relaxing == 0)
+              energy.first_relaxing = i;
+            last_relaxing = i;
+          }
+      }
+    energy.sigma_p = run.stress[energy.peak];
+    const double held =
+      a * (energy.sigma_p * energy.sigma_p * 2 * a / (2 * E_plane) +
+           euler_e2_minus_2e() * f_t * f_t / k_n);
+    energy.released = held - run.work_to_separation;
+    if (energy.first_relaxing > 0)
+      energy.added = energy.sigma_p * a *
+                     (run.end_displacement[last_relaxing] -
+                      run.end_displacement[energy.first_relaxing - 1]);
+    energy.balance_error =
+      (run.external_work - run.dissipated - run.relaxation_dissipation) /
+      run.external_work;
+    return energy;
+  }
+
+  /// IMPL-EX under displacement control, with relaxation steps whose
+  /// damage is held as given.
+  Solvers::PathFollowingParameters
+  impl_ex_relaxing(
+    const Solvers::PathFollowingParameters::RelaxationDamage damage)
+  {
+    Solvers::PathFollowingParameters parameters;
+    parameters.constraint = Constraint::displacement;
+    parameters.damage_integration =
+      Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
+    parameters.relaxation_damage = damage;
+    return parameters;
+  }
+} // namespace
+
 // Relaxation: where even the shortest IMPL-EX step errs by too much (the
 // crack runs at a fixed end), dashpot steps carry the bar over its
 // snap-back. The law's work is dissipated as before; the dashpots take the
@@ -325,46 +385,24 @@ TEST(PathFollowing, ImplExCrossesTheSnapBackAndDissipatesTheLawsWork)
 // the two.
 TEST(PathFollowing, RelaxationCarriesTheBarOverItsSnapBackInEnergyBalance)
 {
-  Solvers::PathFollowingParameters parameters;
-  parameters.constraint = Constraint::displacement;
-  parameters.damage_integration =
-    Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
-  parameters.relaxation_damage =
-    Solvers::PathFollowingParameters::RelaxationDamage::extrapolated;
+  Solvers::PathFollowingParameters parameters = impl_ex_relaxing(
+    Solvers::PathFollowingParameters::RelaxationDamage::extrapolated);
   std::vector<double> balance_errors;
   for (const double target : {0.05, 0.0125})
     {
       parameters.target_step_error = target;
       const BarRun run             = pull_bar(parameters, 2e-5, 3000);
       ASSERT_TRUE(run.finished) << "target " << target;
-      unsigned int peak = 0, first_relaxing = 0, last_relaxing = 0;
-      for (unsigned int i = 0; i < run.stress.size(); ++i)
-        {
-          if (run.stress[i] > run.stress[peak])
-            peak = i;
-          if (run.relaxing[i])
-            {
-              if (first_relaxing == 0)
-                first_relaxing = i;
-              last_relaxing = i;
-            }
-        }
+      // Of what the bar holds at its peak, and of what the platen adds
+      // while it relaxes, the law takes its work to separation and the
+      // dashpots the rest.
+      const auto [sigma_p,
+                  released,
+                  added,
+                  balance_error,
+                  peak,
+                  first_relaxing] = snap_back_energy(run);
       ASSERT_GT(first_relaxing, peak);
-      // What the bar holds at its peak sigma_p: sigma_p^2 / (2 E') in its
-      // volume 2a x a and the pre-peak's work in the crack. Of it, and of
-      // what the platen adds while the bar relaxes (at most sigma_p a
-      // times the platen's motion then), the law takes its work to
-      // separation and the dashpots the rest.
-      const double sigma_p  = run.stress[peak];
-      const double held     = a * (sigma_p * sigma_p * 2 * a / (2 * E_plane) +
-                               euler_e2_minus_2e() * f_t * f_t / k_n);
-      const double released = held - run.work_to_separation;
-      const double added    = sigma_p * a *
-                           (run.end_displacement[last_relaxing] -
-                            run.end_displacement[first_relaxing - 1]);
-      const double balance_error =
-        (run.external_work - run.dissipated - run.relaxation_dissipation) /
-        run.external_work;
       std::cout << "Target step error " << target << ": " << run.stress.size()
                 << " steps, " << run.relaxation_steps << " relaxing; peak "
                 << sigma_p / f_t << " f_t; platen work " << run.external_work
@@ -404,50 +442,16 @@ TEST(PathFollowing, RelaxationCarriesTheBarOverItsSnapBackInEnergyBalance)
 // and lag far closer than IMPL-EX's error alone allows.
 TEST(PathFollowing, LaggedRelaxationCrossesTheSnapBackInEnergyBalance)
 {
-  Solvers::PathFollowingParameters parameters;
-  parameters.constraint = Constraint::displacement;
-  parameters.damage_integration =
-    Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
-  parameters.relaxation_damage =
-    Solvers::PathFollowingParameters::RelaxationDamage::lagged;
-  const BarRun extrapolated = [] {
-    Solvers::PathFollowingParameters p;
-    p.constraint = Constraint::displacement;
-    p.damage_integration =
-      Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
-    p.relaxation_damage =
-      Solvers::PathFollowingParameters::RelaxationDamage::extrapolated;
-    return pull_bar(p, 2e-5, 3000);
-  }();
-  const BarRun run = pull_bar(parameters, 2e-5, 3000);
+  using Damage = Solvers::PathFollowingParameters::RelaxationDamage;
+  const BarRun extrapolated =
+    pull_bar(impl_ex_relaxing(Damage::extrapolated), 2e-5, 3000);
+  const BarRun run = pull_bar(impl_ex_relaxing(Damage::lagged), 2e-5, 3000);
   ASSERT_TRUE(run.finished);
-  unsigned int peak = 0, first_relaxing = 0, last_relaxing = 0;
-  for (unsigned int i = 0; i < run.stress.size(); ++i)
-    {
-      if (run.stress[i] > run.stress[peak])
-        peak = i;
-      if (run.relaxing[i])
-        {
-          if (first_relaxing == 0)
-            first_relaxing = i;
-          last_relaxing = i;
-        }
-    }
+  const auto [sigma_p, released, added, balance_error, peak, first_relaxing] =
+    snap_back_energy(run);
   ASSERT_GT(first_relaxing, peak);
-  const double sigma_p  = run.stress[peak];
-  const double held     = a * (sigma_p * sigma_p * 2 * a / (2 * E_plane) +
-                           euler_e2_minus_2e() * f_t * f_t / k_n);
-  const double released = held - run.work_to_separation;
-  const double added    = sigma_p * a *
-                       (run.end_displacement[last_relaxing] -
-                        run.end_displacement[first_relaxing - 1]);
-  const double balance_error =
-    (run.external_work - run.dissipated - run.relaxation_dissipation) /
-    run.external_work;
-  const double extrapolated_error =
-    (extrapolated.external_work - extrapolated.dissipated -
-     extrapolated.relaxation_dissipation) /
-    extrapolated.external_work;
+  const SnapBackEnergy reference          = snap_back_energy(extrapolated);
+  const double         extrapolated_error = reference.balance_error;
   std::cout << "Lagged: " << run.stress.size() << " steps, "
             << run.relaxation_steps
             << " relaxing (extrapolated: " << extrapolated.relaxation_steps
@@ -459,12 +463,7 @@ TEST(PathFollowing, LaggedRelaxationCrossesTheSnapBackInEnergyBalance)
             << "), error " << balance_error << " (extrapolated "
             << extrapolated_error << ")" << std::endl;
   // The loading is the extrapolated run's up to the peak.
-  EXPECT_EQ(first_relaxing, [&] {
-    for (unsigned int i = 0; i < extrapolated.relaxing.size(); ++i)
-      if (extrapolated.relaxing[i])
-        return i;
-    return 0u;
-  }());
+  EXPECT_EQ(first_relaxing, reference.first_relaxing);
   EXPECT_LT(run.relaxation_steps, extrapolated.relaxation_steps);
   EXPECT_LT(std::abs(run.stress.back()), 1e-6 * f_t);
   EXPECT_NEAR(run.dissipated,
