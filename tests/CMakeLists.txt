@@ -211,6 +211,24 @@ add_test(NAME cli.brazilian_impl_ex_same_peak
 set_tests_properties(cli.brazilian_impl_ex_same_peak PROPERTIES
   FIXTURES_REQUIRED "brazilian_impl_ex;brazilian_explicit")
 
+# The same disc under staged loading (the explicit solver's stages, each
+# relaxed implicitly): to 50 % post-peak, the explicit solver's peak within
+# 1 %.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/output/test_brazilian_staged)
+add_test(NAME cli.brazilian_staged_post_peak
+  COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_brazilian_small_staged.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.brazilian_staged_post_peak PROPERTIES
+  FIXTURES_SETUP brazilian_staged
+  PASS_REGULAR_EXPRESSION "stage: the law's out-of-balance force[^\n]*\n.*Stopped post-peak: the axial stress [0-9.]+ MPa is below 0.5 of the peak")
+add_test(NAME cli.brazilian_staged_same_peak
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/compare_peaks.sh 0.01
+          output/test_brazilian_staged/statistics.csv
+          output/test_brazilian_explicit/statistics.csv
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.brazilian_staged_same_peak PROPERTIES
+  FIXTURES_REQUIRED "brazilian_staged;brazilian_explicit")
+
 # Issue 7: the virtual laboratory. A miniature suite end to end, its report
 # checked against physical bounds; bad suite input with named messages.
 add_test(NAME cli.suite_tiny

@@ -589,6 +589,12 @@ TEST(PathFollowing, BadParametersAreNamed)
                                     "Load in every relaxation"));
   EXPECT_TRUE(impl_ex_message_names(" set Relaxation step error = 2\n",
                                     "Relaxation step error"));
+  EXPECT_TRUE(
+    impl_ex_message_names(" set Staged loading = true\n", "Staged loading"));
+  EXPECT_TRUE(impl_ex_message_names(" set Staged loading = true\n set "
+                                    "Relaxation damage = lagged\n set "
+                                    "Relaxation factor = 0\n",
+                                    "Staged loading"));
   EXPECT_EQ(message("subsection Path following\n set Damage integration = "
                     "impl-ex\n set Relaxation factor = 0\n set Relaxation "
                     "tolerance = 0\nend\n"),

@@ -842,8 +842,10 @@ namespace grainczm
                                  dealii::TimerOutput::wall_times);
       const unsigned int  max_steps =
         run.max_steps > 0 ? run.max_steps : 10 * run.n_steps;
+      // (Staged loading: the last stage relaxes at the final displacement.)
       while (std::abs(displacement) <
-             std::abs(run.final_shortening) * (1 - 1e-12))
+               std::abs(run.final_shortening) * (1 - 1e-12) ||
+             (path_parameters.staged_loading && solver.relaxing()))
         {
           if (step >= max_steps)
             {
@@ -893,7 +895,12 @@ namespace grainczm
           ++step;
           displacement       = result.load_factor;
           const double force = model.top_reaction();
-          auto         row   = common_row(step, displacement, u);
+          // Staged loading records each stage once it has relaxed, as the
+          // explicit solver records its stages: the stage's platen step
+          // alone, with the damage held, is no equilibrium of the law.
+          const bool stage_end =
+            !path_parameters.staged_loading || !solver.relaxing();
+          auto row = common_row(step, displacement, u);
           for (const double value : {static_cast<double>(result.iterations),
                                      static_cast<double>(result.constraint),
                                      result.path_increment,
@@ -901,7 +908,7 @@ namespace grainczm
                                      result.relaxation_factor,
                                      solver.relaxation_dissipation()})
             row.push_back(value);
-          if (root) // a long run never loses what it computed
+          if (root && stage_end) // a long run never loses what it computed
             statistics->add_row(row);
           log << "step " << std::setw(4) << step << "  displacement "
               << std::setw(12) << displacement << " m  axial stress "
@@ -936,9 +943,9 @@ namespace grainczm
           // Post-peak stop: once the stress has fallen to the given
           // fraction of the peak.
           const double stress = force / model.width();
-          if (std::abs(stress) > std::abs(peak_stress))
+          if (stage_end && std::abs(stress) > std::abs(peak_stress))
             peak_stress = stress;
-          if (run.stop_fraction > 0 &&
+          if (stage_end && run.stop_fraction > 0 &&
               std::abs(stress) < run.stop_fraction * std::abs(peak_stress))
             {
               log << "Stopped post-peak: the axial stress " << stress * 1e-6

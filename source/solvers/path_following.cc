@@ -182,6 +182,23 @@ namespace grainczm
         "dashpots only stiffen where Newton fails, and a relaxation ends "
         "once the force the law's damage leaves out of balance is below "
         "Relaxation tolerance of the reactions (doc/path_following.md).");
+      prm.declare_entry(
+        "Staged loading",
+        "false",
+        Patterns::Bool(),
+        "impl-ex: the seed's staged loading, as the explicit solver runs "
+        "it: every platen step is the nominal one (Run/Number of steps) "
+        "with the committed damage held, followed by relaxation steps at "
+        "the stopped platen until the law's out-of-balance force is below "
+        "Relaxation tolerance or Relaxation steps per stage have been "
+        "taken. Needs Relaxation damage = lagged and Relaxation factor > 0. "
+        "Experimental (doc/path_following.md).");
+      prm.declare_entry("Relaxation steps per stage",
+                        "0",
+                        Patterns::Integer(0),
+                        "impl-ex, staged loading: the most relaxation steps "
+                        "of a stage, the explicit cycle limit's part; 0: no "
+                        "limit [-].");
       prm.leave_subsection();
     }
 
@@ -219,6 +236,9 @@ namespace grainczm
       relaxation_damage         = prm.get("Relaxation damage") == "lagged" ?
                                     RelaxationDamage::lagged :
                                     RelaxationDamage::extrapolated;
+      staged_loading            = prm.get_bool("Staged loading");
+      relaxation_steps_per_stage =
+        prm.get_integer("Relaxation steps per stage");
       prm.leave_subsection();
       if (damage_integration == DamageIntegration::impl_ex)
         {
@@ -244,6 +264,14 @@ namespace grainczm
           if (!(relaxation_step_error <= 1))
             throw InputError("Path following/Relaxation step error must lie "
                              "in [0, 1] (0: Target step error).");
+          if (staged_loading &&
+              !(relaxation_damage == RelaxationDamage::lagged &&
+                relaxation_factor > 0))
+            throw InputError(
+              "Path following/Staged loading = true needs Relaxation damage "
+              "= lagged and Relaxation factor > 0 (a stage's platen step "
+              "holds the committed damage, and its relaxation ends on the "
+              "law's out-of-balance force).");
           if (load_in_every_relaxation &&
               !(viscous_loading_imbalance > 0 && viscous_loading_imbalance < 1))
             throw InputError(
@@ -746,6 +774,8 @@ namespace grainczm
       std::ostringstream notes;
       if (relaxation_factor > 0)
         return relax(u, notes, timer);
+      if (parameters.staged_loading)
+        return load_stage(u, notes, timer);
       PathStep          step;
       Model::VectorType trial = model.create_vector();
       const double      shortest =
@@ -867,8 +897,13 @@ namespace grainczm
       const double loading_step =
         lagged ? std::max(shortest, lagged_loading_step) :
                  step_fraction * std::abs(displacement_increment);
+      // (Staged: the platen is stopped, but for a stage's platen step that
+      // needed dashpots, load_stage().)
       double increment =
-        std::copysign(load ? loading_step : shortest, displacement_increment);
+        parameters.staged_loading ?
+          stage_platen_step :
+          std::copysign(load ? loading_step : shortest, displacement_increment);
+      stage_platen_step = 0.;
       // Beyond these the dashpots hold the interfaces rigid, or no longer
       // act.
       const double stiffest = 1e6 * parameters.relaxation_factor,
@@ -992,7 +1027,20 @@ namespace grainczm
       // spell whose platen waits for its dashpots still loads as far.)
       const bool in_spell = viscous_loading.in_spell();
       viscous_loading.relaxation_step_accepted(load);
-      if (!in_spell && step.imbalance < parameters.relaxation_tolerance)
+      ++stage_relaxation_steps;
+      if (parameters.staged_loading &&
+          parameters.relaxation_steps_per_stage > 0 &&
+          stage_relaxation_steps >= parameters.relaxation_steps_per_stage &&
+          step.imbalance >= parameters.relaxation_tolerance)
+        {
+          notes << "relaxation ends at the stage's limit of "
+                << parameters.relaxation_steps_per_stage
+                << " steps, the law's out-of-balance force at "
+                << step.imbalance << " of the reactions; next stage\n";
+          relaxation_factor = 0.;
+          model.set_relaxation_factor(0.);
+        }
+      else if (!in_spell && step.imbalance < parameters.relaxation_tolerance)
         {
           notes << "relaxation ends: "
                 << (lagged ? "the law's out-of-balance force is " :
@@ -1004,6 +1052,48 @@ namespace grainczm
         }
       step.notes = notes.str();
       return step;
+    }
+
+    template <int dim>
+    PathStep
+    PathFollowing<dim>::load_stage(Model::VectorType   &u,
+                                   std::ostringstream  &notes,
+                                   dealii::TimerOutput *timer)
+    {
+      PathStep          step;
+      Model::VectorType trial     = u;
+      const double      increment = displacement_increment;
+      stage_relaxation_steps      = 0;
+      // The committed damage held (a lagged step), whatever the error: the
+      // relaxation that follows brings the damage to the law's.
+      const std::string failure =
+        solve_displacement(trial, increment, step, timer, 0.);
+      if (failure.empty())
+        {
+          step.constraint = Constraint::displacement;
+          accept(u, trial, step);
+          if (const double imbalance = out_of_balance(u);
+              imbalance >= parameters.relaxation_tolerance)
+            {
+              notes << "stage: the law's out-of-balance force is " << imbalance
+                    << " of the reactions; relaxation steps at the stopped "
+                       "platen\n";
+              relaxation_factor = parameters.relaxation_factor;
+            }
+          step.notes = notes.str();
+          return step;
+        }
+      // No equilibrium without dashpots (a mechanism that slides, or a
+      // collapse still under way from the last stage): the stage's platen
+      // step is taken as a relaxation step, as an explicit stage moves its
+      // platen while the specimen is still in motion.
+      notes << "stage: " << failure << " for the " << increment
+            << " m platen step; it is taken with dashpots of "
+            << parameters.relaxation_factor
+            << " times the interface stiffness\n";
+      stage_platen_step = increment;
+      relaxation_factor = parameters.relaxation_factor;
+      return relax(u, notes, timer);
     }
 
     template <int dim>

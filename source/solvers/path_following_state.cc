@@ -28,6 +28,13 @@ namespace grainczm
     }
 
     template <int dim>
+    bool
+    PathFollowing<dim>::relaxing() const
+    {
+      return relaxation_factor > 0;
+    }
+
+    template <int dim>
     template <class Archive>
     void
     PathFollowing<dim>::transfer_state(Archive &archive)
@@ -53,6 +60,8 @@ namespace grainczm
       archive &n_accepted;
       archive &relaxation_work;
       archive &lagged_loading_step;
+      archive &stage_relaxation_steps;
+      archive &stage_platen_step;
     }
 
     template <int dim>
@@ -98,6 +107,8 @@ namespace grainczm
     // path_following.cc).
     template double
     PathFollowing<2>::load_factor() const;
+    template bool
+    PathFollowing<2>::relaxing() const;
     template double
     PathFollowing<2>::relaxation_dissipation() const;
     template void

@@ -113,6 +113,17 @@ namespace grainczm
         extrapolated,
         lagged
       } relaxation_damage = RelaxationDamage::extrapolated;
+      /// IMPL-EX: the seed's staged loading (experimental,
+      /// doc/path_following.md): each platen step is the nominal one with
+      /// the committed damage held, then relaxation steps at the stopped
+      /// platen until the law's out-of-balance force is below Relaxation
+      /// tolerance or relaxation_steps_per_stage steps have been taken,
+      /// as the explicit solver's stages cycle to their tolerance or
+      /// their cycle limit.
+      bool staged_loading = false;
+      /// IMPL-EX, staged loading: the most relaxation steps of a stage
+      /// (0: no limit) [-].
+      unsigned int relaxation_steps_per_stage = 0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -190,6 +201,11 @@ namespace grainczm
       /// What the dashpots of the relaxation steps dissipated so far [J/m].
       double
       relaxation_dissipation() const;
+      /// Whether the next step relaxes (the last one left the law out of
+      /// balance); with staged loading, false after the last step of a
+      /// stage.
+      bool
+      relaxing() const;
 
       /**
        * The solver's state for a checkpoint (with the model's,
@@ -270,6 +286,13 @@ namespace grainczm
             std::ostringstream  &notes,
             dealii::TimerOutput *timer);
 
+      /// Staged loading: the nominal platen step with the committed damage
+      /// held; relaxation follows where it leaves the law out of balance.
+      PathStep
+      load_stage(Model::VectorType   &u,
+                 std::ostringstream  &notes,
+                 dealii::TimerOutput *timer);
+
       /// The residual of the committed state u, without dashpots and with
       /// the law's damage, over the force scale: what a lagged relaxation
       /// step left out of balance. (It reassembles the model at u.)
@@ -328,6 +351,11 @@ namespace grainczm
       /// out-of-balance force at Viscous loading imbalance (0: the
       /// shortest step) [m].
       double lagged_loading_step = 0.;
+      /// IMPL-EX, staged loading: the relaxation steps of this stage, and
+      /// the platen step the next relaxation step takes (a stage's step
+      /// that found no equilibrium without dashpots; else 0) [m].
+      unsigned int stage_relaxation_steps = 0;
+      double       stage_platen_step      = 0.;
       /// IMPL-EX: the spells of relaxation steps whose platen step is the
       /// error-controlled one instead of the shortest (see relax()).
       ViscousLoading viscous_loading;
