@@ -162,13 +162,13 @@ add_test(NAME cli.arc_length_through_snap_back
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.arc_length_through_snap_back PROPERTIES
   FIXTURES_REQUIRED snapback_bar
-  PASS_REGULAR_EXPRESSION "dissipation control, [^\n]* J/m per step\n.*\\[dissipation [^\n]*\n.*displacement control\n.*axial stress +-?[0-9.]+e-[0-9]+ MPa  Newton [0-9]+\nDone: [0-9]+ steps")
+  PASS_REGULAR_EXPRESSION "dissipation control, [^\n]* J/m per step\n.*\\[dissipation [^\n]*\n.*displacement control\n.*axial stress +-?[0-9.]+e-[0-9]+ MPa  Newton [0-9]+  \\[[0-9]+ s\\]\nDone: [0-9]+ steps")
 add_test(NAME cli.displacement_control_stops_at_snap_back
   COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_snapback_bar.prm
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.displacement_control_stops_at_snap_back PROPERTIES
   FIXTURES_REQUIRED snapback_bar
-  PASS_REGULAR_EXPRESSION "axial stress +-23\\.[1-4][0-9]* MPa  Newton [0-9]+\n(displacement control: Newton fails[^\n]*\n)+Stopped at platen displacement [^\n]*snap-back[^\n]*Every accepted step is in statistics.csv")
+  PASS_REGULAR_EXPRESSION "axial stress +-23\\.[1-4][0-9]* MPa  Newton [0-9]+  \\[[0-9]+ s\\]\n(displacement control: Newton fails[^\n]*\n)+Stopped at platen displacement [^\n]*snap-back[^\n]*Every accepted step is in statistics.csv")
 
 # Issue 6 and 5: a small Brazilian disc (44 grains). The implicit solver
 # traces it through the peak to 50 % post-peak (snap-backs under dissipation
@@ -210,24 +210,6 @@ add_test(NAME cli.brazilian_impl_ex_same_peak
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.brazilian_impl_ex_same_peak PROPERTIES
   FIXTURES_REQUIRED "brazilian_impl_ex;brazilian_explicit")
-
-# The same disc under staged loading (the explicit solver's stages, each
-# relaxed implicitly): to 50 % post-peak, the explicit solver's peak within
-# 1 %.
-file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/output/test_brazilian_staged)
-add_test(NAME cli.brazilian_staged_post_peak
-  COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_brazilian_small_staged.prm
-  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties(cli.brazilian_staged_post_peak PROPERTIES
-  FIXTURES_SETUP brazilian_staged
-  PASS_REGULAR_EXPRESSION "stage: the law's out-of-balance force[^\n]*\n.*Stopped post-peak: the axial stress [0-9.]+ MPa is below 0.5 of the peak")
-add_test(NAME cli.brazilian_staged_same_peak
-  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/compare_peaks.sh 0.01
-          output/test_brazilian_staged/statistics.csv
-          output/test_brazilian_explicit/statistics.csv
-  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties(cli.brazilian_staged_same_peak PROPERTIES
-  FIXTURES_REQUIRED "brazilian_staged;brazilian_explicit")
 
 # Issue 7: the virtual laboratory. A miniature suite end to end, its report
 # checked against physical bounds; bad suite input with named messages.

@@ -362,17 +362,14 @@ namespace
     return energy;
   }
 
-  /// IMPL-EX under displacement control, with relaxation steps whose
-  /// damage is held as given.
+  /// IMPL-EX under displacement control, with relaxation steps.
   Solvers::PathFollowingParameters
-  impl_ex_relaxing(
-    const Solvers::PathFollowingParameters::RelaxationDamage damage)
+  impl_ex_relaxing()
   {
     Solvers::PathFollowingParameters parameters;
     parameters.constraint = Constraint::displacement;
     parameters.damage_integration =
       Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
-    parameters.relaxation_damage = damage;
     return parameters;
   }
 } // namespace
@@ -385,9 +382,8 @@ namespace
 // the two.
 TEST(PathFollowing, RelaxationCarriesTheBarOverItsSnapBackInEnergyBalance)
 {
-  Solvers::PathFollowingParameters parameters = impl_ex_relaxing(
-    Solvers::PathFollowingParameters::RelaxationDamage::extrapolated);
-  std::vector<double> balance_errors;
+  Solvers::PathFollowingParameters parameters = impl_ex_relaxing();
+  std::vector<double>              balance_errors;
   for (const double target : {0.05, 0.0125})
     {
       parameters.target_step_error = target;
@@ -432,49 +428,6 @@ TEST(PathFollowing, RelaxationCarriesTheBarOverItsSnapBackInEnergyBalance)
   // The balance's error is IMPL-EX's: it falls with the target (measured:
   // 2.9 % and 1.35 % at 0.05 and 0.0125).
   EXPECT_LT(balance_errors[1], 0.75 * balance_errors[0]);
-}
-
-// The same bar with lagged relaxation damage: each relaxation step holds
-// the committed damage, whatever its error, so the snap-back is crossed
-// in fewer steps. The interfaces still book the law's work to separation;
-// the dashpots and the lag take what the bar releases beyond it, and since
-// the lag's work is booked, the platen work balances interfaces, dashpots
-// and lag far closer than IMPL-EX's error alone allows.
-TEST(PathFollowing, LaggedRelaxationCrossesTheSnapBackInEnergyBalance)
-{
-  using Damage = Solvers::PathFollowingParameters::RelaxationDamage;
-  const BarRun extrapolated =
-    pull_bar(impl_ex_relaxing(Damage::extrapolated), 2e-5, 3000);
-  const BarRun run = pull_bar(impl_ex_relaxing(Damage::lagged), 2e-5, 3000);
-  ASSERT_TRUE(run.finished);
-  const auto [sigma_p, released, added, balance_error, peak, first_relaxing] =
-    snap_back_energy(run);
-  ASSERT_GT(first_relaxing, peak);
-  const SnapBackEnergy reference          = snap_back_energy(extrapolated);
-  const double         extrapolated_error = reference.balance_error;
-  std::cout << "Lagged: " << run.stress.size() << " steps, "
-            << run.relaxation_steps
-            << " relaxing (extrapolated: " << extrapolated.relaxation_steps
-            << "); peak " << sigma_p / f_t << " f_t; platen work "
-            << run.external_work << " J/m = interfaces " << run.dissipated
-            << " (law's " << run.work_to_separation << ") + dashpots and lag "
-            << run.relaxation_dissipation << " (released at the peak "
-            << released << ", platen work while relaxing " << added
-            << "), error " << balance_error << " (extrapolated "
-            << extrapolated_error << ")" << std::endl;
-  // The loading is the extrapolated run's up to the peak.
-  EXPECT_EQ(first_relaxing, reference.first_relaxing);
-  EXPECT_LT(run.relaxation_steps, extrapolated.relaxation_steps);
-  EXPECT_LT(std::abs(run.stress.back()), 1e-6 * f_t);
-  EXPECT_NEAR(run.dissipated,
-              run.work_to_separation,
-              0.01 * run.work_to_separation);
-  EXPECT_GT(run.relaxation_dissipation, 0.9 * released);
-  // (Measured 1.09: the first relaxation step also books what the peak
-  // step's held tractions, the secant through the peak, worked beyond the
-  // law's.)
-  EXPECT_LT(run.relaxation_dissipation, 1.15 * (released + added));
-  EXPECT_LT(std::abs(balance_error), 0.25 * std::abs(extrapolated_error));
 }
 
 TEST(PathFollowing, CrisfieldArcLengthFollowsTheSameCurve)
@@ -584,17 +537,6 @@ TEST(PathFollowing, BadParametersAreNamed)
   EXPECT_TRUE(impl_ex_message_names(" set Relaxation steps with loading = "
                                     "20\n set Viscous loading imbalance = 1\n",
                                     "Viscous loading imbalance"));
-  EXPECT_TRUE(impl_ex_message_names(" set Load in every relaxation = true\n "
-                                    "set Viscous loading imbalance = 0\n",
-                                    "Load in every relaxation"));
-  EXPECT_TRUE(impl_ex_message_names(" set Relaxation step error = 2\n",
-                                    "Relaxation step error"));
-  EXPECT_TRUE(
-    impl_ex_message_names(" set Staged loading = true\n", "Staged loading"));
-  EXPECT_TRUE(impl_ex_message_names(" set Staged loading = true\n set "
-                                    "Relaxation damage = lagged\n set "
-                                    "Relaxation factor = 0\n",
-                                    "Staged loading"));
   EXPECT_EQ(message("subsection Path following\n set Damage integration = "
                     "impl-ex\n set Relaxation factor = 0\n set Relaxation "
                     "tolerance = 0\nend\n"),
@@ -602,8 +544,9 @@ TEST(PathFollowing, BadParametersAreNamed)
   // A misspelt constraint is refused by the pattern, with the choices.
   EXPECT_THROW(parse("subsection Path following\n set Constraint = arc\nend\n"),
                std::exception);
+  // So is an entry that is no longer one.
   EXPECT_THROW(parse("subsection Path following\n set Relaxation damage = "
-                     "fast\nend\n"),
+                     "lagged\nend\n"),
                std::exception);
 }
 
@@ -737,20 +680,6 @@ TEST(ViscousLoading, ThePlatenWaitsWhileTheDashpotsCarryMoreThanTheBound)
   unbounded.start_spell();
   EXPECT_TRUE(unbounded.loading(0.5));
   EXPECT_EQ(unbounded.shorter_step(1e-6, 0.5, 4e-9), 0.);
-
-  // Loading in every relaxation: outside spells too, but never in a
-  // relaxation's first step (it follows a platen step that failed), always
-  // under the bound, and never without one.
-  ViscousLoading every(20, 1e-3, true);
-  EXPECT_FALSE(every.in_spell());
-  EXPECT_FALSE(every.loading(0., false));
-  EXPECT_TRUE(every.loading(5e-4, true));
-  EXPECT_FALSE(every.loading(2e-3, true));
-  ViscousLoading every_unbounded(20, 0., true);
-  EXPECT_FALSE(every_unbounded.loading(0.5, true));
-  // Spells count as before.
-  EXPECT_EQ(every.start_spell(), 20u);
-  EXPECT_TRUE(every.loading(0., false));
 }
 
 // The direct solver analyses the pattern once and factorizes the values of

@@ -52,16 +52,11 @@ namespace grainczm
                         "5, 10, 15",
                         Patterns::List(Patterns::Double(0)),
                         "sigma_3 of the biaxial tests.");
-      prm.declare_entry("Solver",
-                        "explicit",
-                        Patterns::Selection("explicit|implicit"),
-                        "explicit (the seed's staged loading) or implicit "
-                        "(automatic path following).");
       prm.declare_entry(
         "Implicit damage integration",
         "impl-ex",
         Patterns::Selection("impl-ex|implicit"),
-        "Solver = implicit: impl-ex (the damage of a step held at its "
+        "Run/Solver = implicit: impl-ex (the damage of a step held at its "
         "extrapolation, displacement control; reaches the compression "
         "peaks) or implicit (the law itself, automatic path following; "
         "traces the snap-backs of the disc but stops before the "
@@ -147,7 +142,6 @@ namespace grainczm
       for (const auto &s : dealii::Utilities::split_string_list(
              prm.get("Confining stresses (MPa)")))
         confining_stresses.push_back(std::stod(s) * MPa);
-      explicit_solver    = prm.get("Solver") == "explicit";
       impl_ex            = prm.get("Implicit damage integration") == "impl-ex";
       full_resolution    = prm.get("Resolution") == "full";
       n_realizations     = prm.get_integer("Number of realizations");
@@ -161,6 +155,11 @@ namespace grainczm
       report_directory   = prm.get("Report directory");
       resume             = prm.get_bool("Resume");
       processes_per_test = prm.get_integer("Processes per test");
+      prm.leave_subsection();
+      // The solver is the run's (Run/Solver): each test's run file includes
+      // the suite file.
+      prm.enter_subsection("Run");
+      explicit_solver = prm.get("Solver") == "explicit";
       prm.leave_subsection();
       if (n_realizations == 0)
         throw InputError("Suite/Number of realizations = 0: at least one "
@@ -244,8 +243,6 @@ namespace grainczm
         << "end\n\n"
         << "subsection Run\n"
         << "  set Mesh file                       =\n"
-        << "  set Solver                          = "
-        << (suite.explicit_solver ? "explicit" : "implicit") << "\n"
         << "  set Final platen displacement (mm)  = " << final_mm << "\n"
         << "  set Number of steps                 = " << suite.n_steps
         << "\n"

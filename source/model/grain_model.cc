@@ -1228,14 +1228,6 @@ namespace grainczm
       damage_extrapolation_ratio = ratio;
       if (ratio >= 0)
         damage_increments.resize(points.size(), 0.);
-      // At the first IMPL-EX step the held and the law's tractions agree.
-      if (ratio >= 0 && committed_held_traction.size() != points.size())
-        {
-          committed_held_traction.resize(points.size());
-          for (unsigned int i = 0; i < points.size(); ++i)
-            committed_held_traction[i] = points[i].committed_traction;
-          trial_held_traction = committed_held_traction;
-        }
     }
 
     template <int dim>
@@ -1244,7 +1236,6 @@ namespace grainczm
     {
       trial_dissipation_local = 0.;
       trial_release_local     = 0.;
-      trial_damage_lag_local  = 0.;
       double largest          = 0.;
       // Enough for the trapezoid to integrate chi over a whole softening
       // branch crossed in one step to a fraction of a percent.
@@ -1290,17 +1281,9 @@ namespace grainczm
             response.history.max_damage -
             (held < 0 ? point.committed.max_damage : std::min(1., held)));
           largest = std::max({largest, damage_error, traction_error});
-          // The held tractions' work in the step, from the traction the
-          // grains were in equilibrium with at its start.
-          trial_held_traction[index] = point.trial_traction;
-          trial_damage_lag_local +=
-            0.5 * point.weight *
-            ((committed_held_traction[index] + point.trial_traction) *
-             (point.trial_jump - point.committed_jump));
           if (increment == 0.)
             {
               book_trial_state(point, point.trial_jump, response, false);
-              trial_damage_lag_local -= point.trial_work;
               continue;
             }
           // The work along the straight path, in sub-steps that carry the
@@ -1322,17 +1305,9 @@ namespace grainczm
               history  = next;
             }
           work *= point.weight;
-          trial_damage_lag_local -= work;
           book_trial_state(point, point.trial_jump, response, false, &work);
         }
       return Utilities::MPI::max(largest, communicator);
-    }
-
-    template <int dim>
-    double
-    GrainModel<dim>::trial_damage_lag_work() const
-    {
-      return sum(trial_damage_lag_local);
     }
 
     template <int dim>
@@ -1386,11 +1361,8 @@ namespace grainczm
     {
       if (damage_extrapolation_ratio >= 0) // IMPL-EX: the next extrapolation
         for (const unsigned int index : owned_points)
-          {
-            damage_increments[index] = points[index].trial.max_damage -
-                                       points[index].committed.max_damage;
-            committed_held_traction[index] = trial_held_traction[index];
-          }
+          damage_increments[index] =
+            points[index].trial.max_damage - points[index].committed.max_damage;
       if (!committed_dashpot.empty()) // relaxation: the dashpots' tractions
         for (const unsigned int index : owned_points)
           committed_dashpot[index] =

@@ -130,8 +130,6 @@ namespace grainczm
       archive &committed_dashpot;
       archive &trial_dashpot;
       archive &trial_relaxation_local;
-      archive &committed_held_traction;
-      archive &trial_held_traction;
     }
 
     template <int dim>

@@ -151,54 +151,6 @@ namespace grainczm
         "shortest step, while the dashpots relax, as an explicit stage "
         "cycles before the platen moves on. It bounds the viscous "
         "overstress. 0: no bound [-].");
-      prm.declare_entry(
-        "Relaxation step error",
-        "0",
-        Patterns::Double(0),
-        "impl-ex: the step error a relaxation step may make before its "
-        "dashpots stiffen (the relaxation's own Target step error); larger, "
-        "a crack run is relaxed in fewer, coarser steps and still ends in "
-        "an equilibrium to Relaxation tolerance. 0: Target step error. "
-        "Experimental (doc/path_following.md) [-].");
-      prm.declare_entry(
-        "Load in every relaxation",
-        "false",
-        Patterns::Bool(),
-        "impl-ex: the platen moves on by the error-controlled step, under "
-        "Viscous loading imbalance, in every relaxation step after a "
-        "relaxation's first, not only in viscous-loading spells: on large "
-        "specimens, where some crack runs all the time, a relaxation at the "
-        "shortest step hardly ends. Needs Viscous loading imbalance > 0. "
-        "Experimental (doc/path_following.md).");
-      prm.declare_entry(
-        "Relaxation damage",
-        "extrapolated",
-        Patterns::Selection("extrapolated|lagged"),
-        "impl-ex: the damage a relaxation step holds. extrapolated: as a "
-        "platen step, from the last step's growth, with the dashpots "
-        "stiffened until the step errs by at most Relaxation step error. "
-        "lagged: the committed damage, whatever the step's error (a held "
-        "damage never above the law's cannot run ahead of it); the "
-        "dashpots only stiffen where Newton fails, and a relaxation ends "
-        "once the force the law's damage leaves out of balance is below "
-        "Relaxation tolerance of the reactions (doc/path_following.md).");
-      prm.declare_entry(
-        "Staged loading",
-        "false",
-        Patterns::Bool(),
-        "impl-ex: the seed's staged loading, as the explicit solver runs "
-        "it: every platen step is the nominal one (Run/Number of steps) "
-        "with the committed damage held, followed by relaxation steps at "
-        "the stopped platen until the law's out-of-balance force is below "
-        "Relaxation tolerance or Relaxation steps per stage have been "
-        "taken. Needs Relaxation damage = lagged and Relaxation factor > 0. "
-        "Experimental (doc/path_following.md).");
-      prm.declare_entry("Relaxation steps per stage",
-                        "0",
-                        Patterns::Integer(0),
-                        "impl-ex, staged loading: the most relaxation steps "
-                        "of a stage, the explicit cycle limit's part; 0: no "
-                        "limit [-].");
       prm.leave_subsection();
     }
 
@@ -231,14 +183,6 @@ namespace grainczm
       relaxation_tolerance  = prm.get_double("Relaxation tolerance");
       viscous_loading_steps = prm.get_integer("Relaxation steps with loading");
       viscous_loading_imbalance = prm.get_double("Viscous loading imbalance");
-      load_in_every_relaxation  = prm.get_bool("Load in every relaxation");
-      relaxation_step_error     = prm.get_double("Relaxation step error");
-      relaxation_damage         = prm.get("Relaxation damage") == "lagged" ?
-                                    RelaxationDamage::lagged :
-                                    RelaxationDamage::extrapolated;
-      staged_loading            = prm.get_bool("Staged loading");
-      relaxation_steps_per_stage =
-        prm.get_integer("Relaxation steps per stage");
       prm.leave_subsection();
       if (damage_integration == DamageIntegration::impl_ex)
         {
@@ -261,23 +205,6 @@ namespace grainczm
           if (viscous_loading_steps > 0 && !(viscous_loading_imbalance < 1))
             throw InputError("Path following/Viscous loading imbalance must "
                              "lie in [0, 1) (0: no bound).");
-          if (!(relaxation_step_error <= 1))
-            throw InputError("Path following/Relaxation step error must lie "
-                             "in [0, 1] (0: Target step error).");
-          if (staged_loading &&
-              !(relaxation_damage == RelaxationDamage::lagged &&
-                relaxation_factor > 0))
-            throw InputError(
-              "Path following/Staged loading = true needs Relaxation damage "
-              "= lagged and Relaxation factor > 0 (a stage's platen step "
-              "holds the committed damage, and its relaxation ends on the "
-              "law's out-of-balance force).");
-          if (load_in_every_relaxation &&
-              !(viscous_loading_imbalance > 0 && viscous_loading_imbalance < 1))
-            throw InputError(
-              "Path following/Load in every relaxation = true needs Viscous "
-              "loading imbalance in (0, 1): unbounded, the dashpots would "
-              "carry the specimen (doc/path_following.md).");
         }
       if (!(constraint_tolerance > 0 && constraint_tolerance < 1))
         throw InputError(
@@ -331,8 +258,7 @@ namespace grainczm
         , arc_length(parameters.arc_length)
         , last_increment(model.create_vector())
         , viscous_loading(parameters.viscous_loading_steps,
-                          parameters.viscous_loading_imbalance,
-                          parameters.load_in_every_relaxation)
+                          parameters.viscous_loading_imbalance)
     {
       if (parameters.initial_dissipation > 0)
         start_dissipation_control(parameters.initial_dissipation);
@@ -364,15 +290,14 @@ namespace grainczm
                                            const double         increment,
                                            PathStep            &step,
                                            dealii::TimerOutput *timer,
-                                           const double extrapolation_ratio,
-                                           const bool   predict)
+                                           const double extrapolation_ratio)
     {
       // Predictor: the last increment scaled to this one, if that was a
       // displacement step too (after a snap-back it may point backwards).
-      if (predict && last_load_increment != 0. &&
+      if (last_load_increment != 0. &&
           last_constraint == Constraint::displacement)
         trial.add(increment / last_load_increment, last_increment);
-      else if (predict && n_accepted == 0)
+      else if (n_accepted == 0)
         model.homogeneous_compression(increment, trial);
       model.set_platen_shortening(lambda + increment);
       const bool impl_ex = parameters.damage_integration ==
@@ -381,9 +306,7 @@ namespace grainczm
       if (impl_ex)
         // The damage grows as in the last step, scaled to this one's size
         // (at most doubled: the last step may have been a short one in
-        // which a crack ran). (Capping the extrapolated growth at twice the
-        // target was tried: the recalibrated UCS then stops 2.6 % below
-        // its peak instead of 8 %, doc/path_following.md.)
+        // which a crack ran).
         model.extrapolate_damage(
           extrapolation_ratio >= 0 ?
             extrapolation_ratio :
@@ -774,8 +697,6 @@ namespace grainczm
       std::ostringstream notes;
       if (relaxation_factor > 0)
         return relax(u, notes, timer);
-      if (parameters.staged_loading)
-        return load_stage(u, notes, timer);
       PathStep          step;
       Model::VectorType trial = model.create_vector();
       const double      shortest =
@@ -868,52 +789,20 @@ namespace grainczm
       // The shortest platen step: the cracks run at a nearly fixed platen;
       // in viscous loading the one the step error allows, but only once the
       // dashpots of the last step carry no more than the bound: a platen
-      // that moved on while they held the sliding boundaries reloaded the
-      // specimen almost elastically (529 MPa against an explicit peak of
-      // 361 MPa, doc/path_following.md).
+      // that moves on while they hold the sliding boundaries reloads the
+      // specimen almost elastically (doc/path_following.md).
       const double shortest =
         parameters.minimum_step_fraction * std::abs(displacement_increment);
-      const bool load =
-        viscous_loading.loading(last_imbalance, last_relaxation > 0);
-      // The step error a relaxation step may make (Relaxation step error;
-      // 0: Target step error, or 1 when lagged).
-      // Lagged: the step holds the committed damage, which is never above
-      // the law's at the converged jumps, so a long step cannot make
-      // damage that the law would not; it only lags, and the next step
-      // catches up. Its error only needs a loose bound (by default a
-      // point may lose up to twice its strength in a step): beyond, a
-      // crack run breaks so much at once that Newton finds no way back to
-      // equilibrium (seen past the quick UCS's peak: 47 % of the
-      // reactions out of balance after a step that erred by 8.8).
-      const bool lagged = parameters.relaxation_damage ==
-                          PathFollowingParameters::RelaxationDamage::lagged;
-      const double target = parameters.relaxation_step_error > 0 ?
-                              parameters.relaxation_step_error :
-                            lagged ? 1. :
-                                     parameters.target_step_error;
-      // (Lagged, the step error says how fast the damage lags, not how far
-      // the platen may go; the law's out-of-balance force after the last
-      // step says that.)
-      const double loading_step =
-        lagged ? std::max(shortest, lagged_loading_step) :
-                 step_fraction * std::abs(displacement_increment);
-      // (Staged: the platen is stopped, but for a stage's platen step that
-      // needed dashpots, load_stage().)
-      double increment =
-        parameters.staged_loading ?
-          stage_platen_step :
-          std::copysign(load ? loading_step : shortest, displacement_increment);
-      stage_platen_step = 0.;
+      const bool   load   = viscous_loading.loading(last_imbalance);
+      const double target = parameters.target_step_error;
+      double       increment =
+        std::copysign(load ? step_fraction * std::abs(displacement_increment) :
+                             shortest,
+                      displacement_increment);
       // Beyond these the dashpots hold the interfaces rigid, or no longer
       // act.
       const double stiffest = 1e6 * parameters.relaxation_factor,
                    softest  = 1e-6 * parameters.relaxation_factor;
-      // After a Newton failure the same dashpots are tried once more from
-      // the committed state instead of the last step's increment: in a
-      // collapse that increment moves the jumps far against the dashpots
-      // (relative residuals of 3 to 10^5 at the start, seen past the
-      // quick UCS's peak).
-      bool predict = true;
       for (;;)
         {
           model.set_relaxation_factor(relaxation_factor);
@@ -927,11 +816,10 @@ namespace grainczm
                                increment,
                                step,
                                timer,
-                               lagged || !(last_relaxation > 0) ?
+                               !(last_relaxation > 0) ?
                                  0. :
                                  std::min(2.,
-                                          last_relaxation / relaxation_factor),
-                               predict);
+                                          last_relaxation / relaxation_factor));
           const bool too_far = failure.empty() && step.step_error > 2 * target;
           // A loading step after which the dashpots carry more than twice
           // the bound: shorter, with the same dashpots.
@@ -961,14 +849,6 @@ namespace grainczm
               step.converged = false;
               return step;
             }
-          if (lagged && !too_far && predict)
-            {
-              notes << "relaxation: " << failure << " with factor "
-                    << relaxation_factor
-                    << "; again from the committed state\n";
-              predict = false;
-              continue;
-            }
           const double growth =
             too_far ? std::max(2., step.step_error / target) : 4.;
           notes << "relaxation: "
@@ -979,131 +859,34 @@ namespace grainczm
                 << growth << " times stiffer\n";
           relaxation_factor = std::min(stiffest, relaxation_factor * growth);
         }
-      step.constraint        = Constraint::displacement;
-      step.relaxation_factor = relaxation_factor;
-      step.imbalance         = model.relaxation_imbalance();
-      // Lagged, the interfaces are stiffer in the step than the law: the
-      // work of the held tractions beyond the law's is lost to the lag,
-      // as the dashpots' is to them.
-      step.relaxation_dissipation =
-        model.trial_relaxation_dissipation() +
-        (lagged ? model.trial_damage_lag_work() : 0.);
+      step.constraint             = Constraint::displacement;
+      step.relaxation_factor      = relaxation_factor;
+      step.imbalance              = model.relaxation_imbalance();
+      step.relaxation_dissipation = model.trial_relaxation_dissipation();
       accept(u, trial, step);
-      if (lagged)
-        {
-          // What the step left out of balance: the dashpots' force and the
-          // difference between the held damage and the law's, both in the
-          // residual of the committed state without dashpots.
-          step.imbalance = out_of_balance(u);
-          last_imbalance = step.imbalance;
-          // Halved after a step that Newton took easily, so they fade once
-          // it no longer needs them; kept after a hard one.
-          if (step.iterations <= parameters.optimal_iterations)
-            relaxation_factor = std::max(softest, relaxation_factor / 2);
-          // A loading step: the next one as long as keeps the
-          // out-of-balance force at the bound, at most doubling.
-          lagged_loading_step =
-            load && step.imbalance > 0 ?
-              std::clamp(std::abs(increment) *
-                           std::clamp(parameters.viscous_loading_imbalance /
-                                        step.imbalance,
-                                      0.5,
-                                      2.),
-                         shortest,
-                         std::abs(displacement_increment)) :
-              shortest;
-        }
-      else
-        // Softer dashpots after steps well within the error: the jumps
-        // then move further per step, and the relaxation ends sooner.
-        // (At most halved: softer by more, the next step's extrapolation,
-        // in proportion, errs too much and is redone.)
-        relaxation_factor =
-          std::max(softest,
-                   relaxation_factor *
-                     std::clamp(step.step_error / target, 0.5, 4.));
+      // Softer dashpots after steps well within the error: the jumps then
+      // move further per step, and the relaxation ends sooner. (At most
+      // halved: softer by more, the next step's extrapolation, in
+      // proportion, errs too much and is redone.)
+      relaxation_factor =
+        std::max(softest,
+                 relaxation_factor *
+                   std::clamp(step.step_error / target, 0.5, 4.));
       // (A relaxation step of a viscous-loading spell never ends it; only
       // those that moved the platen count towards the spell's length, so a
       // spell whose platen waits for its dashpots still loads as far.)
       const bool in_spell = viscous_loading.in_spell();
       viscous_loading.relaxation_step_accepted(load);
-      ++stage_relaxation_steps;
-      if (parameters.staged_loading &&
-          parameters.relaxation_steps_per_stage > 0 &&
-          stage_relaxation_steps >= parameters.relaxation_steps_per_stage &&
-          step.imbalance >= parameters.relaxation_tolerance)
+      if (!in_spell && step.imbalance < parameters.relaxation_tolerance)
         {
-          notes << "relaxation ends at the stage's limit of "
-                << parameters.relaxation_steps_per_stage
-                << " steps, the law's out-of-balance force at "
-                << step.imbalance << " of the reactions; next stage\n";
-          relaxation_factor = 0.;
-          model.set_relaxation_factor(0.);
-        }
-      else if (!in_spell && step.imbalance < parameters.relaxation_tolerance)
-        {
-          notes << "relaxation ends: "
-                << (lagged ? "the law's out-of-balance force is " :
-                             "the dashpots carry ")
-                << step.imbalance << " of the reactions; platen steps again\n";
+          notes << "relaxation ends: the dashpots carry " << step.imbalance
+                << " of the reactions; platen steps again\n";
           relaxation_factor = 0.;
           model.set_relaxation_factor(0.);
           step_fraction = parameters.minimum_step_fraction;
         }
       step.notes = notes.str();
       return step;
-    }
-
-    template <int dim>
-    PathStep
-    PathFollowing<dim>::load_stage(Model::VectorType   &u,
-                                   std::ostringstream  &notes,
-                                   dealii::TimerOutput *timer)
-    {
-      PathStep          step;
-      Model::VectorType trial     = u;
-      const double      increment = displacement_increment;
-      stage_relaxation_steps      = 0;
-      // The committed damage held (a lagged step), whatever the error: the
-      // relaxation that follows brings the damage to the law's.
-      const std::string failure =
-        solve_displacement(trial, increment, step, timer, 0.);
-      if (failure.empty())
-        {
-          step.constraint = Constraint::displacement;
-          accept(u, trial, step);
-          if (const double imbalance = out_of_balance(u);
-              imbalance >= parameters.relaxation_tolerance)
-            {
-              notes << "stage: the law's out-of-balance force is " << imbalance
-                    << " of the reactions; relaxation steps at the stopped "
-                       "platen\n";
-              relaxation_factor = parameters.relaxation_factor;
-            }
-          step.notes = notes.str();
-          return step;
-        }
-      // No equilibrium without dashpots (a mechanism that slides, or a
-      // collapse still under way from the last stage): the stage's platen
-      // step is taken as a relaxation step, as an explicit stage moves its
-      // platen while the specimen is still in motion.
-      notes << "stage: " << failure << " for the " << increment
-            << " m platen step; it is taken with dashpots of "
-            << parameters.relaxation_factor
-            << " times the interface stiffness\n";
-      stage_platen_step = increment;
-      relaxation_factor = parameters.relaxation_factor;
-      return relax(u, notes, timer);
-    }
-
-    template <int dim>
-    double
-    PathFollowing<dim>::out_of_balance(const Model::VectorType &u)
-    {
-      // The committed jumps: the dashpots' force vanishes, and the held
-      // damage is the committed one, which is the law's at these jumps.
-      model.assemble(u, false);
-      return model.right_hand_side().l2_norm() / model.force_scale();
     }
 
     template class PathFollowing<2>;

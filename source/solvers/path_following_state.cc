@@ -59,9 +59,6 @@ namespace grainczm
       archive &peak_reaction;
       archive &n_accepted;
       archive &relaxation_work;
-      archive &lagged_loading_step;
-      archive &stage_relaxation_steps;
-      archive &stage_platen_step;
     }
 
     template <int dim>

@@ -7,11 +7,9 @@ namespace grainczm
   namespace Solvers
   {
     ViscousLoading::ViscousLoading(const unsigned int first_spell,
-                                   const double       imbalance_bound,
-                                   const bool         in_every_relaxation)
+                                   const double       imbalance_bound)
         : first_spell(first_spell)
         , imbalance_bound(imbalance_bound)
-        , in_every_relaxation(in_every_relaxation)
     {}
 
     unsigned int
@@ -29,15 +27,10 @@ namespace grainczm
     }
 
     bool
-    ViscousLoading::loading(const double last_imbalance,
-                            const bool   after_relaxation_step) const
+    ViscousLoading::loading(const double last_imbalance) const
     {
-      // (Loading in every relaxation needs a bound: without one it would
-      // be the overstressing rule everywhere.)
-      const bool on =
-        in_spell() ||
-        (in_every_relaxation && imbalance_bound > 0. && after_relaxation_step);
-      return on && (imbalance_bound == 0. || last_imbalance <= imbalance_bound);
+      return in_spell() &&
+             (imbalance_bound == 0. || last_imbalance <= imbalance_bound);
     }
 
     double

@@ -259,21 +259,6 @@ namespace grainczm
       update_damage_implicitly();
 
       /**
-       * After update_damage_implicitly(): the work the held tractions did
-       * in the step beyond the law's, summed over the points: the
-       * trapezoid of the held traction at the end of the last step (what
-       * the grains were in equilibrium with) and at the end of this one
-       * over the jump's increment, less the work the law books. A held
-       * damage below the law's makes the interfaces stiffer in the step
-       * than the law, and this energy, which the grains released but no
-       * interface books, is lost to the lag: in a relaxation with lagged
-       * damage it is part of the relaxation's dissipation, like the
-       * dashpots' (doc/path_following.md) (collective) [J/m].
-       */
-      double
-      trial_damage_lag_work() const;
-
-      /**
        * Relaxation (doc/path_following.md): from now on assemble() puts a
        * dashpot beside the law at every interface point, the traction
        * @p factor diag(k_n, k_sh) (jump - committed jump): a backward-Euler
@@ -611,14 +596,6 @@ namespace grainczm
       VectorType                          relaxation_force, relaxation_ghost;
       std::vector<dealii::Tensor<1, dim>> committed_dashpot, trial_dashpot;
       double                              trial_relaxation_local = 0.;
-      /// IMPL-EX: each point's held traction at the end of the last
-      /// accepted step and of the trial step (the tractions the grains
-      /// were in equilibrium with), and what the held tractions worked
-      /// beyond the law's in the trial step (local; set by
-      /// update_damage_implicitly()).
-      std::vector<dealii::Tensor<1, dim>> committed_held_traction,
-        trial_held_traction;
-      double trial_damage_lag_local = 0.;
       /// Built once: deal.II's vector assignment would build one per import.
       std::unique_ptr<Epetra_Import>     ghost_importer;
       std::vector<CohesiveLaw::Law<dim>> laws;

@@ -91,39 +91,8 @@ namespace grainczm
       /// carry more than twice it afterwards; otherwise the platen waits
       /// (the shortest step) while they relax, as an explicit stage cycles
       /// before the platen moves on. 0: no bound (the overstressing rule
-      /// of 2026-12-14) [-].
+      /// that lets the dashpots carry the sliding boundaries) [-].
       double viscous_loading_imbalance = 1e-3;
-      /// IMPL-EX: the platen moves on under that bound in every relaxation
-      /// step after a relaxation's first, not only in spells
-      /// (experimental; doc/path_following.md).
-      bool load_in_every_relaxation = false;
-      /// IMPL-EX: the step error of relaxation steps (0: Target step
-      /// error; experimental, doc/path_following.md) [-].
-      double relaxation_step_error = 0.;
-      /// IMPL-EX: how a relaxation step holds the damage. extrapolated: as
-      /// a platen step, from the last step's growth, with the dashpots
-      /// stiffened until the step's error is within the target. lagged:
-      /// at the committed damage, whatever the step's error; the dashpots
-      /// only stiffen where Newton fails, and a relaxation ends once the
-      /// law's own out-of-balance force (held against the law's damage
-      /// at the converged jumps) is below Relaxation tolerance
-      /// (doc/path_following.md).
-      enum class RelaxationDamage
-      {
-        extrapolated,
-        lagged
-      } relaxation_damage = RelaxationDamage::extrapolated;
-      /// IMPL-EX: the seed's staged loading (experimental,
-      /// doc/path_following.md): each platen step is the nominal one with
-      /// the committed damage held, then relaxation steps at the stopped
-      /// platen until the law's out-of-balance force is below Relaxation
-      /// tolerance or relaxation_steps_per_stage steps have been taken,
-      /// as the explicit solver's stages cycle to their tolerance or
-      /// their cycle limit.
-      bool staged_loading = false;
-      /// IMPL-EX, staged loading: the most relaxation steps of a stage
-      /// (0: no limit) [-].
-      unsigned int relaxation_steps_per_stage = 0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -202,8 +171,7 @@ namespace grainczm
       double
       relaxation_dissipation() const;
       /// Whether the next step relaxes (the last one left the law out of
-      /// balance); with staged loading, false after the last step of a
-      /// stage.
+      /// balance).
       bool
       relaxing() const;
 
@@ -250,8 +218,7 @@ namespace grainczm
                          const double         increment,
                          PathStep            &step,
                          dealii::TimerOutput *timer,
-                         const double         extrapolation_ratio = -1.,
-                         const bool           predict             = true);
+                         const double         extrapolation_ratio = -1.);
 
       /// One step under IMPL-EX: a platen step whose length the step error
       /// controls, or, where none finds an equilibrium within the error, a
@@ -285,19 +252,6 @@ namespace grainczm
       relax(Model::VectorType   &u,
             std::ostringstream  &notes,
             dealii::TimerOutput *timer);
-
-      /// Staged loading: the nominal platen step with the committed damage
-      /// held; relaxation follows where it leaves the law out of balance.
-      PathStep
-      load_stage(Model::VectorType   &u,
-                 std::ostringstream  &notes,
-                 dealii::TimerOutput *timer);
-
-      /// The residual of the committed state u, without dashpots and with
-      /// the law's damage, over the force scale: what a lagged relaxation
-      /// step left out of balance. (It reassembles the model at u.)
-      double
-      out_of_balance(const Model::VectorType &u);
 
       /// Bordered Newton under the dissipation or Crisfield constraint.
       bool
@@ -342,20 +296,8 @@ namespace grainczm
       double relaxation_factor = 0.;
       double last_relaxation   = 0.;
       /// IMPL-EX: the dashpots' share of the reactions after the last
-      /// accepted step (GrainModel::relaxation_imbalance()); with lagged
-      /// relaxation damage, after a relaxation step, the law's
-      /// out-of-balance force (out_of_balance()).
+      /// accepted step (GrainModel::relaxation_imbalance()).
       double last_imbalance = 0.;
-      /// IMPL-EX, lagged relaxation damage: the platen step of a
-      /// relaxation step that loads, held to what keeps the law's
-      /// out-of-balance force at Viscous loading imbalance (0: the
-      /// shortest step) [m].
-      double lagged_loading_step = 0.;
-      /// IMPL-EX, staged loading: the relaxation steps of this stage, and
-      /// the platen step the next relaxation step takes (a stage's step
-      /// that found no equilibrium without dashpots; else 0) [m].
-      unsigned int stage_relaxation_steps = 0;
-      double       stage_platen_step      = 0.;
       /// IMPL-EX: the spells of relaxation steps whose platen step is the
       /// error-controlled one instead of the shortest (see relax()).
       ViscousLoading viscous_loading;

@@ -19,7 +19,7 @@ namespace grainczm
      * (the shortest step) until they have relaxed, as an explicit stage
      * cycles at a stopped platen before the next one. Without that bound the
      * dashpots held the sliding boundaries and the specimen reloaded almost
-     * elastically: a viscous overstress of 47 % over the explicit peak.
+     * elastically, far above the explicit peak.
      * Only the steps that moved the platen count towards a spell's length.
      *
      * It only counts and compares: PathFollowing decides when a platen step
@@ -31,14 +31,8 @@ namespace grainczm
       /// @p first_spell platen-moving relaxation steps in a first spell
       /// (0: never); @p imbalance_bound the dashpots' largest share of the
       /// reactions at which the platen moves on (0: no bound).
-      ///
-      /// @p in_every_relaxation: the platen also moves on, under the same
-      /// bound, in every relaxation step after the first of a relaxation,
-      /// not only in spells (for specimens where some crack runs all the
-      /// time, so that a relaxation at the shortest step hardly ends).
       ViscousLoading(const unsigned int first_spell,
-                     const double       imbalance_bound,
-                     const bool         in_every_relaxation = false);
+                     const double       imbalance_bound);
 
       /// A platen step failed right after a relaxation: a spell starts.
       /// Returns its length (0 if viscous loading is off).
@@ -50,13 +44,10 @@ namespace grainczm
       in_spell() const;
 
       /// Whether the next relaxation step moves the platen by the
-      /// error-controlled step: in a spell (or, in every relaxation, when
-      /// @p after_relaxation_step: the last accepted step relaxed too), and
-      /// the dashpots of the last step carried at most the bound
-      /// (@p last_imbalance).
+      /// error-controlled step: in a spell, while the dashpots of the last
+      /// step carried at most the bound (@p last_imbalance).
       bool
-      loading(const double last_imbalance,
-              const bool   after_relaxation_step = false) const;
+      loading(const double last_imbalance) const;
 
       /// For a platen-moving step of @p step after which the dashpots carry
       /// @p imbalance: the shorter step to redo it with where that is more
@@ -87,7 +78,6 @@ namespace grainczm
     private:
       unsigned int first_spell;
       double       imbalance_bound;
-      bool         in_every_relaxation;
       /// The length of the last spell since the last accepted platen step
       /// (0: none), and the platen-moving steps left of the current one.
       unsigned int last_spell = 0, steps_left = 0;

@@ -1,0 +1,322 @@
+#include <deal.II/base/timer.h>
+
+#include <grainczm/base/exceptions.h>
+#include <grainczm/base/mpi_tools.h>
+#include <grainczm/base/output_directory.h>
+#include <grainczm/cohesive_law/cohesive_law.h>
+#include <grainczm/geometry/grain_structure.h>
+#include <grainczm/materials/material_library.h>
+#include <grainczm/mesh/grain_mesh.h>
+#include <grainczm/mesh/grain_mesh_reader.h>
+#include <grainczm/model/grain_model.h>
+#include <grainczm/model/partition.h>
+#include <grainczm/output/checkpoint.h>
+#include <grainczm/output/snapshots.h>
+#include <grainczm/output/statistics_table.h>
+#include <grainczm/run/driver.h>
+#include <grainczm/run/log.h>
+#include <grainczm/run/parameters.h>
+#include <grainczm/run/resume.h>
+#include <grainczm/solvers/stepper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <optional>
+
+namespace grainczm
+{
+  namespace Run
+  {
+    namespace
+    {
+      /// The mesh file of the run: Run/Mesh file, or one generated (on
+      /// process 0) from the grain sections and written beside the results.
+      std::string
+      mesh_file_of(dealii::ParameterHandler         &prm,
+                   const Parameters                 &run,
+                   const Materials::MaterialLibrary &materials,
+                   const Model::ModelParameters     &model_parameters,
+                   const MPI_Comm                    communicator,
+                   Log                              &log)
+      {
+        if (!run.mesh_file.empty())
+          return run.mesh_file;
+        Geometry::Specimen specimen;
+        specimen.parse_parameters(prm);
+        Geometry::TessellationParameters tessellation;
+        tessellation.parse_parameters(prm);
+        Mesh::MeshParameters mesh_parameters;
+        mesh_parameters.parse_parameters(prm);
+        if (specimen.shape == Geometry::Specimen::Shape::disc &&
+            model_parameters.platen_condition !=
+              Model::ModelParameters::PlatenCondition::contact)
+          throw InputError(
+            "Specimen/Shape = disc needs Model/Platen condition = contact: "
+            "a disc has no flat ends to prescribe displacements on.");
+        const std::string file =
+          (std::filesystem::path(run.output_directory) / "specimen.msh")
+            .string();
+        on_root(communicator, [&]() {
+          const Geometry::GrainStructure structure(specimen,
+                                                   tessellation,
+                                                   materials);
+          const Mesh::GrainMesh          mesh =
+            Mesh::mesh_grain_structure(structure, mesh_parameters);
+          std::ofstream msh(file);
+          mesh.write_msh(msh, materials);
+          log << "Generated " << structure.grains().size() << " grains -> "
+              << file << "\n";
+        });
+        return file;
+      }
+
+      /// The columns every run writes, before its solver's own.
+      std::vector<std::string>
+      common_columns(const Materials::MaterialLibrary &materials)
+      {
+        std::vector<std::string> columns = {"step",
+                                            "platen_displacement_m",
+                                            "axial_stress_Pa",
+                                            "axial_strain",
+                                            "lateral_strain",
+                                            "volumetric_strain",
+                                            "top_reaction_N_per_m",
+                                            "bottom_reaction_N_per_m",
+                                            "external_work_J_per_m",
+                                            "grain_energy_J_per_m",
+                                            "interface_work_J_per_m",
+                                            "elastic_energy_J_per_m",
+                                            "dissipated_energy_J_per_m"};
+        for (unsigned int s = 0; s < CohesiveLaw::n_crack_states; ++s)
+          {
+            std::string name =
+              CohesiveLaw::to_string(static_cast<CohesiveLaw::CrackState>(s));
+            std::replace(name.begin(), name.end(), ' ', '_');
+            columns.push_back("points_" + name);
+          }
+        columns.push_back("gauge_axial_strain");
+        columns.push_back("gauge_lateral_strain");
+        for (const char *mode : {"tensile", "shear", "mixed"})
+          columns.push_back(std::string("crack_length_") + mode + "_m");
+        for (unsigned int type = 1; type <= materials.n_interface_types();
+             ++type)
+          columns.push_back("cracked_points_type_" + std::to_string(type));
+        return columns;
+      }
+
+      /// The values of common_columns() in the committed state @p u.
+      std::vector<double>
+      common_row(const Model::GrainModel<2> &model,
+                 const unsigned int          step,
+                 const double                displacement,
+                 const Model::VectorType    &u)
+      {
+        const double        force   = model.top_reaction();
+        const double        axial   = displacement / model.height();
+        const double        lateral = model.lateral_strain(u);
+        std::vector<double> row     = {static_cast<double>(step),
+                                       displacement,
+                                       force / model.width(),
+                                       axial,
+                                       lateral,
+                                       axial - lateral,
+                                       force,
+                                       model.bottom_reaction(),
+                                       model.external_work(),
+                                       model.grain_energy(u),
+                                       model.interface_work(),
+                                       model.grain_energy(u) +
+                                         model.interface_elastic_energy(),
+                                       model.dissipated_energy()};
+        for (const unsigned int count : model.crack_state_counts())
+          row.push_back(count);
+        const auto [gauge_axial, gauge_lateral] = model.gauge_strains(u);
+        row.push_back(gauge_axial);
+        row.push_back(gauge_lateral);
+        for (const double length : model.crack_length_by_mode())
+          row.push_back(length);
+        for (const unsigned int count : model.cracked_points_by_type())
+          row.push_back(count);
+        return row;
+      }
+    } // namespace
+
+    void
+    run(dealii::ParameterHandler &prm,
+        const std::string        &defaults,
+        const MPI_Comm            communicator,
+        const bool                console)
+    {
+      Materials::MaterialLibrary materials;
+      materials.parse_parameters(prm);
+      Model::ModelParameters model_parameters;
+      model_parameters.parse_parameters(prm);
+      Parameters run;
+      run.parse_parameters(prm);
+      const Solvers::SolverEntry &solver_entry =
+        Solvers::find_solver(run.solver);
+
+      const bool                  root = is_root(communicator);
+      const std::filesystem::path out(run.output_directory);
+      // A resume is checked before anything in the folder is overwritten.
+      const Output::Checkpoint checkpoint(out, communicator);
+      Output::RunRecord        record;
+      record.parameters = path_text(prm);
+      if (run.resume)
+        check_resumable(checkpoint.read(), record.parameters, defaults, out);
+      on_root(communicator, [&]() {
+        prepare_output_directory(run.output_directory,
+                                 "Run/Output directory",
+                                 prm);
+      });
+      Log log(out / "log.txt", root, console, run.resume);
+
+      // Every process holds the whole mesh and owns a slab of it.
+      const std::string mesh_file =
+        mesh_file_of(prm, run, materials, model_parameters, communicator, log);
+      const auto triangulation =
+        Model::make_slab_partitioned_triangulation<2>(communicator);
+      const Mesh::GrainMeshData data =
+        Mesh::read_grain_mesh(mesh_file, materials, *triangulation);
+      Model::GrainModel<2> model(*triangulation,
+                                 data,
+                                 materials,
+                                 model_parameters);
+      log << "Model: " << triangulation->n_active_cells() << " cells, "
+          << model.n_dofs() << " DoFs, " << data.interfaces.size()
+          << " interface segments, " << model.n_interface_points()
+          << " interface points, "
+          << dealii::Utilities::MPI::n_mpi_processes(communicator)
+          << " MPI process(es)\n";
+
+      const std::unique_ptr<Solvers::Stepper> stepper =
+        solver_entry.create(model, prm, run.loading());
+      std::vector<std::string> columns = common_columns(materials);
+      for (const auto &name : stepper->columns())
+        columns.push_back(name);
+      std::optional<Output::StatisticsTable> statistics;
+      on_root(communicator, [&]() { statistics.emplace(out, columns); });
+      Output::Snapshots snapshots(out);
+      log << stepper->start_report();
+      const std::string name = stepper->step_name();
+
+      if (run.resume)
+        {
+          record =
+            checkpoint.read([&](std::istream &in, const std::string &file) {
+              model.read_state(in, file);
+              stepper->read_state(in, file);
+            });
+          check_resumable(record, path_text(prm), defaults, out);
+          if (statistics)
+            {
+              for (const auto &row : record.statistics_rows)
+                statistics->add_row(row);
+              snapshots.restore(record.grains_series, record.interfaces_series);
+            }
+          log << "Resumed from the checkpoint of " << name << " "
+              << record.stage << " (" << stepper->resume_report()
+              << static_cast<long>(record.wall_time)
+              << " s of wall time before)\n";
+        }
+
+      unsigned int  step        = record.stage;
+      double       &peak_stress = record.peak_stress;
+      const double  wall_before = record.wall_time;
+      dealii::Timer timer;
+      const auto    snapshot = [&]() {
+        snapshots.write(step,
+                        stepper->snapshot_time(),
+                        model,
+                        data,
+                        stepper->displacement(),
+                        *triangulation);
+      };
+      // Everything a resumed run needs, written after the step's row and
+      // snapshot.
+      const auto save = [&](const bool finished) {
+        record.stage     = step;
+        record.finished  = finished;
+        record.wall_time = wall_before + timer.wall_time();
+        if (statistics)
+          {
+            record.statistics_rows   = statistics->all_rows();
+            record.grains_series     = snapshots.grains();
+            record.interfaces_series = snapshots.interfaces();
+          }
+        checkpoint.write(record, [&](std::ostream &stream) {
+          model.write_state(stream);
+          stepper->write_state(stream);
+        });
+      };
+
+      bool finished = true;
+      while (!stepper->reached_end(step))
+        {
+          if (step >= run.step_limit())
+            {
+              log << "Stopped after Run/Maximum steps = " << run.step_limit()
+                  << " " << name << "s; Run/Resume = true (with a larger "
+                  << "Maximum steps) continues from its checkpoint.\n";
+              finished = false;
+              break;
+            }
+          const Solvers::StepOutcome outcome = stepper->advance();
+          log << outcome.notes;
+          if (!outcome.converged)
+            {
+              log << outcome.failure;
+              break;
+            }
+          ++step;
+          const double        stress = model.top_reaction() / model.width();
+          std::vector<double> row    = common_row(model,
+                                               step,
+                                               outcome.platen_displacement,
+                                               stepper->displacement());
+          row.insert(row.end(), outcome.columns.begin(), outcome.columns.end());
+          if (root) // a long run never loses what it computed
+            statistics->add_row(row);
+          log << name << " " << std::setw(4) << step << "  displacement "
+              << std::setw(12) << outcome.platen_displacement
+              << " m  axial stress " << std::setw(12) << stress * 1e-6 << " MPa"
+              << outcome.details
+              // The wall time so far: what a step costs, for a user who
+              // plans a long run (the table stays deterministic).
+              << "  [" << static_cast<long>(wall_before + timer.wall_time())
+              << " s]\n";
+          log.flush();
+          if (run.output_every > 0 && step % run.output_every == 0)
+            snapshot();
+          if (std::abs(stress) > std::abs(peak_stress))
+            peak_stress = stress;
+          if (run.stop_fraction > 0 &&
+              std::abs(stress) < run.stop_fraction * std::abs(peak_stress))
+            {
+              log << "Stopped post-peak: the axial stress " << stress * 1e-6
+                  << " MPa is below " << run.stop_fraction << " of the peak "
+                  << peak_stress * 1e-6 << " MPa.\n";
+              break;
+            }
+          if (run.checkpoint_every > 0 && step % run.checkpoint_every == 0 &&
+              !stepper->reached_end(step))
+            save(false);
+        }
+      const std::string summary = stepper->end_summary(timer.wall_time());
+      log << "Done: " << step << " " << name << "s in "
+          << wall_before + timer.wall_time() << " s"
+          << (summary.empty() ? "" : " (" + summary + ")") << "; results in "
+          << out.string() << "\n";
+      log << stepper->end_notes();
+      if (finished && (run.output_every == 0 || step % run.output_every != 0))
+        snapshot();
+      // The end's state: a stopped run resumes from it; an ended one says
+      // so when asked to.
+      if (run.checkpoint_every > 0)
+        save(finished);
+    }
+  } // namespace Run
+} // namespace grainczm
