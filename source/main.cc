@@ -73,6 +73,12 @@ main(int argc, char **argv)
         std::cerr << "grainczm: error: " << error.what() << std::endl;
       return 1;
     }
+  catch (const grainczm::NumericalFault &error)
+    {
+      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+        std::cerr << "grainczm: numerical fault: " << error.what() << std::endl;
+      return 3;
+    }
   catch (const std::exception &error)
     {
       std::cerr << "grainczm: internal error (please report): " << error.what()

@@ -131,6 +131,15 @@ set_tests_properties(cli.explicit_matches_implicit PROPERTIES
 grainczm_expect_error(run_explicit_zero_velocity "Platen velocity \\(m/s\\) must be > 0"
   run ${CMAKE_SOURCE_DIR}/tests/cli/run_explicit_zero_velocity.prm)
 
+# A run whose integration goes unstable stops with a numerical fault (exit
+# 3) that names the column and the DoF, and records nothing of the step.
+add_test(NAME cli.numerical_fault_stops_the_run
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_numerical_fault.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.numerical_fault_stops_the_run PROPERTIES
+  PASS_REGULAR_EXPRESSION "numerical fault stopped the run: exit 3, 0 rows, none of them faulty")
+
 # Triangles (P1 grains) against quadrilaterals on the same grain structure:
 # the axial stress of each step within 1 % (different meshes).
 grainczm_compare_runs(triangles_match_quadrilaterals 1e-2
@@ -162,13 +171,13 @@ add_test(NAME cli.arc_length_through_snap_back
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.arc_length_through_snap_back PROPERTIES
   FIXTURES_REQUIRED snapback_bar
-  PASS_REGULAR_EXPRESSION "dissipation control, [^\n]* J/m per step\n.*\\[dissipation [^\n]*\n.*displacement control\n.*axial stress +-?[0-9.]+e-[0-9]+ MPa  Newton [0-9]+  \\[[0-9]+ s\\]\nDone: [0-9]+ steps")
+  PASS_REGULAR_EXPRESSION "dissipation control, [^\n]* J/m per step\n.*\\[dissipation [^\n]*\n.*displacement control\n.*axial stress +-?[0-9.]+e-[0-9]+ MPa  Newton [0-9]+  \\[[0-9]+ s[^\n]*\\]\nDone: [0-9]+ steps")
 add_test(NAME cli.displacement_control_stops_at_snap_back
   COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_snapback_bar.prm
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.displacement_control_stops_at_snap_back PROPERTIES
   FIXTURES_REQUIRED snapback_bar
-  PASS_REGULAR_EXPRESSION "axial stress +-23\\.[1-4][0-9]* MPa  Newton [0-9]+  \\[[0-9]+ s\\]\n(displacement control: Newton fails[^\n]*\n)+Stopped at platen displacement [^\n]*snap-back[^\n]*Every accepted step is in statistics.csv")
+  PASS_REGULAR_EXPRESSION "axial stress +-23\\.[1-4][0-9]* MPa  Newton [0-9]+  \\[[0-9]+ s[^\n]*\\]\n(displacement control: Newton fails[^\n]*\n)+Stopped at platen displacement [^\n]*snap-back[^\n]*Every accepted step is in statistics.csv")
 
 # Issue 6 and 5: a small Brazilian disc (44 grains). The implicit solver
 # traces it through the peak to 50 % post-peak (snap-backs under dissipation
@@ -257,8 +266,18 @@ add_test(NAME cli.ucs_recalibrated_post_peak
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.ucs_recalibrated_post_peak PROPERTIES
   FIXTURES_REQUIRED ucs_recalibrated)
-grainczm_expect_error(suite_one_confinement "two or more confining stresses"
-  suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_one_confinement.prm)
+# A suite of some tests only runs them and marks what it cannot measure.
+add_test(NAME cli.suite_some_tests
+  COMMAND grainczm suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_some_tests.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.suite_some_tests PROPERTIES
+  FIXTURES_SETUP suite_some_tests)
+add_test(NAME cli.suite_some_tests_report
+  COMMAND grep -Ec "^[|] (UCS [(]MPa[)] [|] 200 ± 22 [|] 207 [|] ([0-9]|no peak up to [0-9])|Tensile strength [(]MPa[)] [|] 9.3 ± 1.3 [|] 10.8 [|] ([0-9]|no peak up to [0-9])|Friction angle [(]degree[)] [|].*not measured|Cohesion [(]MPa[)] [|].*not measured)"
+          output/test_suite_some_tests/report.md
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.suite_some_tests_report PROPERTIES
+  FIXTURES_REQUIRED suite_some_tests PASS_REGULAR_EXPRESSION "^4\n")
 grainczm_expect_error(suite_no_realization "Number of realizations = 0"
   suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_no_realization.prm)
 

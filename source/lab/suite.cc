@@ -167,14 +167,6 @@ namespace grainczm
       if (biaxial && confining_stresses.empty())
         throw InputError("Suite/Tests includes biaxial, but Suite/Confining "
                          "stresses (MPa) is empty.");
-      const unsigned int n_envelope =
-        (ucs ? 1 : 0) + (biaxial ? confining_stresses.size() : 0);
-      if ((ucs || biaxial) && n_envelope < 2)
-        throw InputError(
-          "Suite: the strength envelope (Mohr-Coulomb fit) needs peaks at two "
-          "or more confining stresses; Suite/Tests and Suite/Confining "
-          "stresses (MPa) give " +
-          std::to_string(n_envelope) + ".");
       if (!(size_factor > 0))
         throw InputError("Suite/Size factor must be > 0.");
       if (final_axial_strain <= 0 || final_brazilian_strain <= 0)
@@ -556,7 +548,13 @@ namespace grainczm
               }
           }
         const std::set<double> confinements(s3.begin(), s3.end());
-        const unsigned int     n_missing =
+        // The confinements the suite ran at all (Suite/Tests may leave
+        // the envelope out).
+        std::set<double> run_confinements;
+        for (const auto &r : results)
+          if (r.test.kind != TestSpecification::Kind::brazilian)
+            run_confinements.insert(r.test.confining_stress);
+        const unsigned int n_missing =
           std::count_if(results.begin(), results.end(), [](const auto &r) {
             return r.test.kind != TestSpecification::Kind::brazilian &&
                    !r.peak_found;
@@ -578,6 +576,16 @@ namespace grainczm
                envelope_note});
             values.push_back(
               {Statistic{envelope->cohesion / MPa, 0, 1}, envelope_note});
+          }
+        else if (run_confinements.size() < 2)
+          {
+            envelope_note =
+              "not measured: the suite's compression tests are at " +
+              std::to_string(run_confinements.size()) +
+              " confining stress(es); a Mohr-Coulomb fit needs two or more "
+              "(Suite/Tests, Suite/Confining stresses (MPa))";
+            values.push_back({std::nullopt, envelope_note});
+            values.push_back({std::nullopt, envelope_note});
           }
         else
           {

@@ -24,7 +24,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <optional>
+#include <sstream>
 
 namespace grainczm
 {
@@ -105,6 +107,96 @@ namespace grainczm
              ++type)
           columns.push_back("cracked_points_type_" + std::to_string(type));
         return columns;
+      }
+
+      /**
+       * The end of a step's log line: the wall time so far (what a step
+       * costs; the table stays deterministic), the cracked interface
+       * points, and the time left to the final platen displacement at this
+       * session's rate of travel.
+       */
+      std::string
+      progress(const Model::GrainModel<2> &model,
+               const double                displacement,
+               const double                start_displacement,
+               const double                final_displacement,
+               const double                wall_time,
+               const double                session_time)
+      {
+        const auto   counts    = model.crack_state_counts();
+        unsigned int softening = 0, broken = 0;
+        for (unsigned int s = 1; s < counts.size(); ++s)
+          (s < 4 ? softening : broken) += counts[s];
+        std::ostringstream out;
+        out << static_cast<long>(wall_time) << " s; points softening "
+            << softening << ", broken " << broken;
+        const double travelled = std::abs(displacement - start_displacement),
+                     left      = std::abs(final_displacement - displacement);
+        if (travelled > 0 && session_time > 0)
+          out << "; about "
+              << static_cast<long>(session_time * left / travelled)
+              << " s left to the final platen displacement at this rate";
+        return out.str();
+      }
+
+      /// @p value as the log prints it.
+      std::string
+      text(const double value)
+      {
+        std::ostringstream out;
+        out << value;
+        return out.str();
+      }
+
+      /**
+       * Why the state after a step is no solution ("" if it is): a
+       * non-finite value in its statistics row, with the DoF of the
+       * largest (or a non-finite) displacement, or the stepper's own
+       * verdict. Collective.
+       */
+      std::string
+      state_fault(const Solvers::Stepper         &stepper,
+                  const Solvers::StepOutcome     &outcome,
+                  const std::vector<double>      &row,
+                  const std::vector<std::string> &columns)
+      {
+        for (unsigned int i = 0; i < row.size(); ++i)
+          if (!std::isfinite(row[i]))
+            {
+              // Where: the DoF whose displacement is not finite, or the
+              // largest.
+              const auto &u     = stepper.displacement();
+              double      worst = -1.;
+              double      dof   = -1.;
+              for (const auto index : u.locally_owned_elements())
+                {
+                  const double value = u(index);
+                  const double size  = std::isfinite(value) ?
+                                         std::abs(value) :
+                                         std::numeric_limits<double>::max();
+                  if (size > worst)
+                    {
+                      worst = size;
+                      dof   = static_cast<double>(index);
+                    }
+                }
+              const MPI_Comm communicator = u.get_mpi_communicator();
+              const double   largest =
+                dealii::Utilities::MPI::max(worst, communicator);
+              const double where =
+                dealii::Utilities::MPI::max(worst == largest ? dof : -1.,
+                                            communicator);
+              const std::string verdict = stepper.fault(outcome);
+              return "the statistics column " + columns[i] + " is " +
+                     text(row[i]) + " (largest displacement " +
+                     (largest == std::numeric_limits<double>::max() ?
+                        std::string("not finite") :
+                        text(largest) + " m") +
+                     ", at DoF " +
+                     std::to_string(static_cast<long long>(where)) + ")" +
+                     (verdict.empty() ? "" : "; " + verdict);
+            }
+        return stepper.fault(outcome);
       }
 
       /// The values of common_columns() in the committed state @p u.
@@ -223,9 +315,11 @@ namespace grainczm
               << " s of wall time before)\n";
         }
 
-      unsigned int  step        = record.stage;
-      double       &peak_stress = record.peak_stress;
-      const double  wall_before = record.wall_time;
+      unsigned int step = record.stage;
+      // Where this session started, for the estimate of the time left.
+      const double  start_displacement = model.platen_shortening();
+      double       &peak_stress        = record.peak_stress;
+      const double  wall_before        = record.wall_time;
       dealii::Timer timer;
       const auto    snapshot = [&]() {
         snapshots.write(step,
@@ -237,7 +331,9 @@ namespace grainczm
       };
       // Everything a resumed run needs, written after the step's row and
       // snapshot.
-      const auto save = [&](const bool finished) {
+      unsigned int last_saved = run.resume ? record.stage : 0;
+      const auto   save       = [&](const bool finished) {
+        last_saved       = step;
         record.stage     = step;
         record.finished  = finished;
         record.wall_time = wall_before + timer.wall_time();
@@ -278,16 +374,39 @@ namespace grainczm
                                                outcome.platen_displacement,
                                                stepper->displacement());
           row.insert(row.end(), outcome.columns.begin(), outcome.columns.end());
+          // A faulty state never reaches the statistics or a checkpoint.
+          if (const std::string fault =
+                state_fault(*stepper, outcome, row, columns);
+              !fault.empty())
+            {
+              const std::string message =
+                name + " " + std::to_string(step) + " (platen displacement " +
+                text(outcome.platen_displacement) + " m, time " +
+                text(stepper->snapshot_time()) + "): " + fault +
+                ". Nothing of this " + name + " was recorded; " +
+                (last_saved > 0 ?
+                   "the last checkpoint, of " + name + " " +
+                     std::to_string(last_saved) + ", is in " +
+                     checkpoint.directory().string() +
+                     " (Run/Resume goes on from it)." :
+                   std::string("there is no checkpoint of this run."));
+              log << "Numerical fault at " << message << "\n";
+              log.flush();
+              throw NumericalFault(message);
+            }
           if (root) // a long run never loses what it computed
             statistics->add_row(row);
           log << name << " " << std::setw(4) << step << "  displacement "
               << std::setw(12) << outcome.platen_displacement
               << " m  axial stress " << std::setw(12) << stress * 1e-6 << " MPa"
-              << outcome.details
-              // The wall time so far: what a step costs, for a user who
-              // plans a long run (the table stays deterministic).
-              << "  [" << static_cast<long>(wall_before + timer.wall_time())
-              << " s]\n";
+              << outcome.details << "  ["
+              << progress(model,
+                          outcome.platen_displacement,
+                          start_displacement,
+                          run.final_shortening,
+                          wall_before + timer.wall_time(),
+                          timer.wall_time())
+              << "]\n";
           log.flush();
           if (run.output_every > 0 && step % run.output_every == 0)
             snapshot();

@@ -1,6 +1,7 @@
 #include <grainczm/solvers/explicit_dynamics.h>
 #include <grainczm/solvers/stepper.h>
 
+#include <cmath>
 #include <sstream>
 
 namespace grainczm
@@ -86,6 +87,25 @@ namespace grainczm
                   << (result.equilibrated ? "" : " (cycle limit reached)");
           outcome.details = details.str();
           return outcome;
+        }
+
+        std::string
+        fault(const StepOutcome &outcome) const override
+        {
+          // A sound run closes its energy balance to far better than this
+          // and never holds more kinetic energy than the work done on it.
+          const double balance = outcome.columns[3],
+                       kinetic = outcome.columns[4];
+          if (!(std::abs(balance) <= 0.1) || !(kinetic <= 1.))
+            return "the explicit integration is unstable: the energy balance "
+                   "error is " +
+                   std::to_string(balance) +
+                   " of the external work and the kinetic energy " +
+                   std::to_string(kinetic) +
+                   " of it (a sound run: below 1e-3); Explicit/Time step "
+                   "safety factor or Time step update interval lower, or "
+                   "the damping coefficients";
+          return "";
         }
 
         const Model::VectorType &

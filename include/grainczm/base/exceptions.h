@@ -18,6 +18,20 @@ namespace grainczm
         : std::runtime_error(message)
     {}
   };
+
+  /**
+   * A run whose state is no longer a solution: a non-finite value, or an
+   * integration that has gone unstable. The message names what failed,
+   * where, and the last checkpoint to go on from; main() prints it and
+   * exits with status 3. Nothing of the faulty step is recorded.
+   */
+  class NumericalFault : public std::runtime_error
+  {
+  public:
+    explicit NumericalFault(const std::string &message)
+        : std::runtime_error(message)
+    {}
+  };
 } // namespace grainczm
 
 #endif

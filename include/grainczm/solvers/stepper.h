@@ -66,6 +66,14 @@ namespace grainczm
       /// Takes and commits the next step.
       virtual StepOutcome
       advance() = 0;
+      /// Why the state after @p outcome is no solution (an integration gone
+      /// unstable), or "" (the driver itself refuses non-finite values).
+      virtual std::string
+      fault(const StepOutcome &outcome) const
+      {
+        (void)outcome;
+        return "";
+      }
       /// The committed displacement.
       virtual const Model::VectorType &
       displacement() const = 0;
