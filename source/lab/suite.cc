@@ -246,6 +246,9 @@ namespace grainczm
         << (suite.impl_ex && !suite.explicit_solver ? 100 : 10) * suite.n_steps
         << "\n"
         << "  set Stop at fraction of peak stress = 0.5\n"
+        // The disc ends at its splitting drop: the split halves can take
+        // load again between the flat platens (doc/lab.md).
+        << (disc ? "  set Stop at drop within a step      = 0.2\n" : "")
         << "  set Snapshot every (steps)          = "
         << std::max(1u, suite.n_steps / 5) << "\n"
         << "  set Output directory                = " << output_directory

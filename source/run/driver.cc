@@ -316,6 +316,13 @@ namespace grainczm
         }
 
       unsigned int step = record.stage;
+      // The stress of the last row (process 0 holds the rows), for the
+      // drop rule.
+      double last_stress = 0.;
+      if (statistics && !record.statistics_rows.empty())
+        last_stress = record.statistics_rows.back()[2];
+      last_stress =
+        dealii::Utilities::MPI::broadcast(communicator, last_stress, 0);
       // Where this session started, for the estimate of the time left.
       const double  start_displacement = model.platen_shortening();
       double       &peak_stress        = record.peak_stress;
@@ -412,6 +419,16 @@ namespace grainczm
             snapshot();
           if (std::abs(stress) > std::abs(peak_stress))
             peak_stress = stress;
+          const double drop = std::abs(last_stress) - std::abs(stress);
+          last_stress       = stress;
+          if (run.stop_drop > 0 && drop > run.stop_drop * std::abs(peak_stress))
+            {
+              log << "Stopped at the drop: the axial stress fell by "
+                  << drop * 1e-6 << " MPa in this " << name << ", more than "
+                  << run.stop_drop << " of the peak " << peak_stress * 1e-6
+                  << " MPa.\n";
+              break;
+            }
           if (run.stop_fraction > 0 &&
               std::abs(stress) < run.stop_fraction * std::abs(peak_stress))
             {

@@ -54,6 +54,13 @@ namespace grainczm
                         "Stop once the axial stress has fallen below this "
                         "fraction of its peak (0.5: at 50 % post-peak), "
                         "checked after each step or stage; 0: never [-].");
+      prm.declare_entry("Stop at drop within a step",
+                        "0",
+                        Patterns::Double(0, 1),
+                        "Stop once the axial stress has fallen by more than "
+                        "this fraction of its peak within one step or stage "
+                        "(0.2: the splitting drop that ends a Brazilian "
+                        "test, doc/lab.md); 0: never [-].");
       prm.declare_entry("Snapshot every (steps)",
                         "5",
                         Patterns::Integer(0),
@@ -101,6 +108,7 @@ namespace grainczm
       max_cut_backs    = prm.get_integer("Maximum step cut-backs");
       max_steps        = prm.get_integer("Maximum steps");
       stop_fraction    = prm.get_double("Stop at fraction of peak stress");
+      stop_drop        = prm.get_double("Stop at drop within a step");
       output_directory = prm.get("Output directory");
       output_every     = prm.get_integer("Snapshot every (steps)");
       checkpoint_every = prm.get_integer("Checkpoint every (stages)");

@@ -22,6 +22,7 @@ namespace grainczm
       unsigned int max_cut_backs;
       unsigned int max_steps;     ///< 0: ten times n_steps
       double       stop_fraction; ///< of the peak stress; 0: never
+      double       stop_drop;     ///< fall within a step, of the peak; 0: never
       std::string  output_directory;
       unsigned int output_every;
       unsigned int checkpoint_every; ///< stages or steps; 0: never
