@@ -88,6 +88,30 @@ grainczm_expect_error(run_zero_displacement "must not be 0"
 grainczm_expect_error(run_missing_mesh "Cannot read the mesh file"
   run ${CMAKE_SOURCE_DIR}/tests/cli/run_missing_mesh.prm)
 
+# Bad meshes: elements the model cannot use (second order) and an element
+# tag given twice, each a named error before deal.II reads the file.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/output/test_bad_mesh)
+add_test(NAME cli.bad_meshes_in_place
+  COMMAND ${CMAKE_COMMAND} -E copy
+          ${CMAKE_SOURCE_DIR}/tests/cli/duplicate_element_tags.msh
+          output/test_bad_mesh/duplicate_element_tags.msh
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME cli.second_order_mesh
+  COMMAND gmsh -2 -order 2 -format msh41 ${CMAKE_SOURCE_DIR}/meshes/examples/two_blocks.geo
+          -o output/test_bad_mesh/two_blocks_order_2.msh
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.bad_meshes_in_place cli.second_order_mesh PROPERTIES
+  FIXTURES_SETUP bad_meshes)
+foreach(case duplicate_tags second_order)
+  add_test(NAME cli.mesh_${case}
+    COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_mesh_${case}.prm
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endforeach()
+set_tests_properties(cli.mesh_duplicate_tags PROPERTIES FIXTURES_REQUIRED bad_meshes
+  PASS_REGULAR_EXPRESSION "grainczm: error: The mesh file 'output/test_bad_mesh/duplicate_element_tags.msh' gives the element tag 1 twice")
+set_tests_properties(cli.mesh_second_order PROPERTIES FIXTURES_REQUIRED bad_meshes
+  PASS_REGULAR_EXPRESSION "grainczm: error: The mesh file 'output/test_bad_mesh/two_blocks_order_2.msh' has elements of gmsh type 8, which the model cannot use")
+
 add_test(NAME format COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_format.sh)
 
 # MPI: the same run on 1 and 2 processes gives the same statistics table

@@ -583,10 +583,13 @@ namespace grainczm
         else if (run_confinements.size() < 2)
           {
             envelope_note =
-              "not measured: the suite's compression tests are at " +
-              std::to_string(run_confinements.size()) +
-              " confining stress(es); a Mohr-Coulomb fit needs two or more "
-              "(Suite/Tests, Suite/Confining stresses (MPa))";
+              std::string("not measured: ") +
+              (run_confinements.empty() ?
+                 "the suite ran no compression test" :
+                 "the suite's compression tests are at one confining "
+                 "stress") +
+              "; a Mohr-Coulomb fit needs two or more (Suite/Tests, "
+              "Suite/Confining stresses (MPa))";
             values.push_back({std::nullopt, envelope_note});
             values.push_back({std::nullopt, envelope_note});
           }

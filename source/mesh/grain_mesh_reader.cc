@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <set>
 #include <sstream>
 
 namespace grainczm
@@ -48,6 +49,66 @@ namespace grainczm
           i = parent[i] = parent[parent[i]];
         return i;
       }
+
+      /**
+       * The $Elements section of an MSH 4.x file checked before deal.II
+       * reads it: every element of a type the model can use (points, 2-node
+       * lines, 3-node triangles, 4-node quadrilaterals) and every element
+       * tag given once. Throws InputError naming the file and the fault.
+       */
+      void
+      check_elements(const std::string &text, const std::string &file)
+      {
+        const auto format = text.find("$MeshFormat");
+        const auto begin  = text.find("$Elements");
+        if (format == std::string::npos || begin == std::string::npos)
+          return;
+        double version = 0;
+        std::istringstream(text.substr(format + 11, 16)) >> version;
+        if (version < 4)
+          return;
+        std::istringstream in(text.substr(begin + 9));
+        std::size_t n_blocks = 0, n_elements = 0, min_tag = 0, max_tag = 0;
+        if (!(in >> n_blocks >> n_elements >> min_tag >> max_tag))
+          return; // deal.II's reader names the damage
+        const std::map<int, const char *> usable   = {{15, "point"},
+                                                      {1, "2-node line"},
+                                                      {2, "3-node triangle"},
+                                                      {3,
+                                                       "4-node quadrilateral"}};
+        const std::map<int, unsigned int> nodes_of = {{15, 1},
+                                                      {1, 2},
+                                                      {2, 3},
+                                                      {3, 4}};
+        std::set<std::size_t>             tags;
+        for (std::size_t b = 0; b < n_blocks; ++b)
+          {
+            int         dim, entity, type;
+            std::size_t count;
+            if (!(in >> dim >> entity >> type >> count))
+              return;
+            if (usable.count(type) == 0)
+              throw InputError(
+                "The mesh file '" + file + "' has elements of gmsh type " +
+                std::to_string(type) +
+                ", which the model cannot use: only points, 2-node lines, "
+                "3-node triangles and 4-node quadrilaterals (first-order "
+                "elements: mesh with gmsh -order 1, meshes/README.md).");
+            for (std::size_t e = 0; e < count; ++e)
+              {
+                std::size_t tag, node;
+                if (!(in >> tag))
+                  return;
+                for (unsigned int k = 0; k < nodes_of.at(type); ++k)
+                  in >> node;
+                if (!tags.insert(tag).second)
+                  throw InputError("The mesh file '" + file +
+                                   "' gives the element tag " +
+                                   std::to_string(tag) +
+                                   " twice: every element needs its own tag.");
+              }
+          }
+      }
     } // namespace
 
     GrainMeshData
@@ -68,6 +129,7 @@ namespace grainczm
                          "' is not a complete gmsh MSH file (no $MeshFormat or "
                          "no $EndElements: truncated?).");
       const auto names = physical_names(text);
+      check_elements(text, file);
 
       dealii::GridIn<2> grid_in;
       grid_in.attach_triangulation(triangulation);
