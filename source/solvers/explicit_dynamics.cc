@@ -79,6 +79,16 @@ namespace grainczm
                         "A stage ends when the mean unbalanced force over the "
                         "free DoFs, divided by the mean force the platens "
                         "apply per loaded DoF, is below this [-].");
+      prm.declare_entry("Platen force tolerance",
+                        "0.01",
+                        Patterns::Double(0, 1),
+                        "A stage ends only once, besides the unbalanced "
+                        "force ratio, the top and bottom platen forces "
+                        "differ by less than this fraction of their mean: "
+                        "the ratio, a mean over all free DoFs, can be met "
+                        "while the specimen is still far from equilibrium "
+                        "at its ends (large specimens, the disc); 0: not "
+                        "checked [-].");
       prm.declare_entry("Maximum cycles per stage",
                         "20000",
                         Patterns::Integer(1),
@@ -106,6 +116,7 @@ namespace grainczm
       staged                    = prm.get("Loading") == "staged";
       unbalanced_tolerance      = prm.get_double("Unbalanced force tolerance");
       max_cycles                = prm.get_integer("Maximum cycles per stage");
+      platen_force_tolerance    = prm.get_double("Platen force tolerance");
       prm.leave_subsection();
       if (!(time_step_safety > 0))
         throw InputError("Explicit/Time step safety factor must be > 0 "
@@ -298,14 +309,30 @@ namespace grainczm
           {
             step(0.);
             ++result.cycling_steps;
-            if (last_ratio < parameters.unbalanced_tolerance)
+            if (last_ratio < parameters.unbalanced_tolerance &&
+                (parameters.platen_force_tolerance == 0. ||
+                 std::abs(platen_force_difference()) <
+                   parameters.platen_force_tolerance))
               break;
           }
       // The state at the end: forces and history at the final u.
       model.assemble_and_commit(u);
-      result.unbalanced_ratio = last_ratio;
-      result.equilibrated     = last_ratio < parameters.unbalanced_tolerance;
+      result.unbalanced_ratio        = last_ratio;
+      result.platen_force_difference = platen_force_difference();
+      result.equilibrated =
+        last_ratio < parameters.unbalanced_tolerance &&
+        (!parameters.staged || parameters.platen_force_tolerance == 0. ||
+         std::abs(result.platen_force_difference) <
+           parameters.platen_force_tolerance);
       return result;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::platen_force_difference() const
+    {
+      const double top = model.top_reaction(), bottom = model.bottom_reaction();
+      return top + bottom != 0 ? 2 * (top - bottom) / (top + bottom) : 0.;
     }
 
     template <int dim>

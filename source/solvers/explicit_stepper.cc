@@ -84,7 +84,11 @@ namespace grainczm
           details << "  steps " << result.moving_steps << " + "
                   << result.cycling_steps << " cycles, unbalanced "
                   << result.unbalanced_ratio
-                  << (result.equilibrated ? "" : " (cycle limit reached)");
+                  << (result.equilibrated ?
+                        "" :
+                        ", platen forces " +
+                          std::to_string(result.platen_force_difference) +
+                          " apart (cycle limit reached)");
           outcome.details = details.str();
           return outcome;
         }

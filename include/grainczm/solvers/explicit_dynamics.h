@@ -36,6 +36,9 @@ namespace grainczm
       bool         staged          = true; ///< stop and cycle after each stage
       double       unbalanced_tolerance = 1e-5; ///< mean unbalanced-force ratio
       unsigned int max_cycles           = 20000; ///< per stage, while stopped
+      /// A stage ends only once the top and bottom platen forces differ by
+      /// less than this fraction of their mean too (0: not checked) [-].
+      double platen_force_tolerance = 0.01;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -49,6 +52,8 @@ namespace grainczm
       unsigned int moving_steps = 0, cycling_steps = 0;
       bool         equilibrated     = false; ///< ratio below the tolerance
       double       unbalanced_ratio = 0.;
+      /// (top - bottom) / their mean at the stage's end [-].
+      double platen_force_difference = 0.;
     };
 
     /**
@@ -116,6 +121,10 @@ namespace grainczm
       step(const double speed);
       void
       update_time_step();
+      /// (top - bottom platen force) / their mean; 0 without load.
+      /// Collective.
+      double
+      platen_force_difference() const;
 
       Model::GrainModel<dim> &model;
       ExplicitParameters      parameters;
