@@ -1,5 +1,6 @@
 #include <grainczm/base/exceptions.h>
 #include <grainczm/lab/suite.h>
+#include <grainczm/run/statistics_columns.h>
 
 #include <algorithm>
 #include <cmath>
@@ -278,24 +279,26 @@ namespace grainczm
           throw InputError(statistics_file + " has no column " + name + ".");
         return static_cast<unsigned int>(it - names.begin());
       };
-      const unsigned int axial   = column("axial_strain"),
-                         lateral = column("lateral_strain"),
-                         stress  = column("axial_stress_Pa");
-      const std::vector<unsigned int> tensile =
-                                        {column("points_softening_tensile"),
-                                         column("points_softening_mixed"),
-                                         column("points_broken_tensile"),
-                                         column("points_broken_mixed")},
-                                      shear = {column("points_softening_shear"),
-                                               column("points_softening_mixed"),
-                                               column("points_broken_shear"),
-                                               column("points_broken_mixed")};
-      const auto optional_column            = [&](const std::string &name) {
+      namespace C                = Run::Columns;
+      using State                = CohesiveLaw::CrackState;
+      const unsigned int axial   = column(C::axial_strain),
+                         lateral = column(C::lateral_strain),
+                         stress  = column(C::axial_stress);
+      const std::vector<unsigned int>
+        tensile = {column(C::points_in(State::softening_tensile)),
+                   column(C::points_in(State::softening_mixed)),
+                   column(C::points_in(State::broken_tensile)),
+                   column(C::points_in(State::broken_mixed))},
+        shear   = {column(C::points_in(State::softening_shear)),
+                   column(C::points_in(State::softening_mixed)),
+                   column(C::points_in(State::broken_shear)),
+                   column(C::points_in(State::broken_mixed))};
+      const auto optional_column = [&](const std::string &name) {
         const auto it = std::find(names.begin(), names.end(), name);
         return it == names.end() ? -1 : static_cast<int>(it - names.begin());
       };
-      const int gauge_axial   = optional_column("gauge_axial_strain"),
-                gauge_lateral = optional_column("gauge_lateral_strain");
+      const int gauge_axial   = optional_column(C::gauge_axial_strain),
+                gauge_lateral = optional_column(C::gauge_lateral_strain);
       LoadingCurve curve;
       std::string  line;
       // The disc's "axial stress" is P/D; its tensile stress 2P/(pi D).
@@ -345,8 +348,7 @@ namespace grainczm
           curve.final_cracked_by_type.clear();
           for (unsigned int type = 1;; ++type)
             {
-              const int c =
-                optional_column("cracked_points_type_" + std::to_string(type));
+              const int c = optional_column(C::cracked_points_of_type(type));
               if (c < 0)
                 break;
               curve.final_cracked_by_type.push_back(row[c]);

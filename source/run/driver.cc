@@ -17,6 +17,7 @@
 #include <grainczm/run/log.h>
 #include <grainczm/run/parameters.h>
 #include <grainczm/run/resume.h>
+#include <grainczm/run/statistics_columns.h>
 #include <grainczm/solvers/stepper.h>
 
 #include <algorithm>
@@ -79,12 +80,13 @@ namespace grainczm
       std::vector<std::string>
       common_columns(const Materials::MaterialLibrary &materials)
       {
-        std::vector<std::string> columns = {"step",
-                                            "platen_displacement_m",
-                                            "axial_stress_Pa",
-                                            "axial_strain",
-                                            "lateral_strain",
-                                            "volumetric_strain",
+        namespace C                      = Columns;
+        std::vector<std::string> columns = {C::step,
+                                            C::platen_displacement,
+                                            C::axial_stress,
+                                            C::axial_strain,
+                                            C::lateral_strain,
+                                            C::volumetric_strain,
                                             "top_reaction_N_per_m",
                                             "bottom_reaction_N_per_m",
                                             "external_work_J_per_m",
@@ -93,19 +95,15 @@ namespace grainczm
                                             "elastic_energy_J_per_m",
                                             "dissipated_energy_J_per_m"};
         for (unsigned int s = 0; s < CohesiveLaw::n_crack_states; ++s)
-          {
-            std::string name =
-              CohesiveLaw::to_string(static_cast<CohesiveLaw::CrackState>(s));
-            std::replace(name.begin(), name.end(), ' ', '_');
-            columns.push_back("points_" + name);
-          }
-        columns.push_back("gauge_axial_strain");
-        columns.push_back("gauge_lateral_strain");
+          columns.push_back(
+            C::points_in(static_cast<CohesiveLaw::CrackState>(s)));
+        columns.push_back(C::gauge_axial_strain);
+        columns.push_back(C::gauge_lateral_strain);
         for (const char *mode : {"tensile", "shear", "mixed"})
           columns.push_back(std::string("crack_length_") + mode + "_m");
         for (unsigned int type = 1; type <= materials.n_interface_types();
              ++type)
-          columns.push_back("cracked_points_type_" + std::to_string(type));
+          columns.push_back(C::cracked_points_of_type(type));
         return columns;
       }
 

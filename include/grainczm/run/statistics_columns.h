@@ -1,0 +1,51 @@
+#ifndef grainczm_run_statistics_columns_h
+#define grainczm_run_statistics_columns_h
+
+#include <grainczm/cohesive_law/cohesive_law.h>
+
+#include <algorithm>
+#include <string>
+
+namespace grainczm
+{
+  namespace Run
+  {
+    /**
+     * The names of the statistics columns every run writes (before its
+     * solver's own), for the run driver that writes them and for whoever
+     * reads statistics.csv back (Lab::read_curve), so that the two cannot
+     * drift apart.
+     */
+    namespace Columns
+    {
+      inline constexpr const char *step = "step";
+      inline constexpr const char *platen_displacement =
+        "platen_displacement_m";
+      inline constexpr const char *axial_stress       = "axial_stress_Pa";
+      inline constexpr const char *axial_strain       = "axial_strain";
+      inline constexpr const char *lateral_strain     = "lateral_strain";
+      inline constexpr const char *volumetric_strain  = "volumetric_strain";
+      inline constexpr const char *gauge_axial_strain = "gauge_axial_strain";
+      inline constexpr const char *gauge_lateral_strain =
+        "gauge_lateral_strain";
+
+      /// The interface points in crack state @p state.
+      inline std::string
+      points_in(const CohesiveLaw::CrackState state)
+      {
+        std::string name = CohesiveLaw::to_string(state);
+        std::replace(name.begin(), name.end(), ' ', '_');
+        return "points_" + name;
+      }
+
+      /// The cracked interface points of interface type @p type (from 1).
+      inline std::string
+      cracked_points_of_type(const unsigned int type)
+      {
+        return "cracked_points_type_" + std::to_string(type);
+      }
+    } // namespace Columns
+  }   // namespace Run
+} // namespace grainczm
+
+#endif
