@@ -69,17 +69,16 @@ namespace grainczm
             external - (model.grain_energy(solver.displacement()) +
                         model.interface_work() + solver.kinetic_energy() +
                         solver.damping_work());
-          const double top    = model.top_reaction(),
-                       bottom = model.bottom_reaction();
-          outcome.columns     = {
-                solver.time(),
-                solver.kinetic_energy(),
-                solver.damping_work(),
-            external != 0 ? balance / external : 0.,
-            external != 0 ? solver.kinetic_energy() / external : 0.,
-            top + bottom != 0 ? 2 * (top - bottom) / (top + bottom) : 0.,
-                result.unbalanced_ratio,
-                static_cast<double>(solver.n_steps())};
+          outcome.columns = {solver.time(),
+                             solver.kinetic_energy(),
+                             solver.damping_work(),
+                             external != 0 ? balance / external : 0.,
+                             external != 0 ?
+                               solver.kinetic_energy() / external :
+                               0.,
+                             result.platen_force_difference,
+                             result.unbalanced_ratio,
+                             static_cast<double>(solver.n_steps())};
           std::ostringstream details;
           details << "  steps " << result.moving_steps << " + "
                   << result.cycling_steps << " cycles, unbalanced "

@@ -28,13 +28,6 @@ namespace grainczm
     }
 
     template <int dim>
-    bool
-    PathFollowing<dim>::relaxing() const
-    {
-      return relaxation_factor > 0;
-    }
-
-    template <int dim>
     template <class Archive>
     void
     PathFollowing<dim>::transfer_state(Archive &archive)
@@ -104,8 +97,6 @@ namespace grainczm
     // path_following.cc).
     template double
     PathFollowing<2>::load_factor() const;
-    template bool
-    PathFollowing<2>::relaxing() const;
     template double
     PathFollowing<2>::relaxation_dissipation() const;
     template void

@@ -170,10 +170,6 @@ namespace grainczm
       /// What the dashpots of the relaxation steps dissipated so far [J/m].
       double
       relaxation_dissipation() const;
-      /// Whether the next step relaxes (the last one left the law out of
-      /// balance).
-      bool
-      relaxing() const;
 
       /**
        * The solver's state for a checkpoint (with the model's,
