@@ -5,6 +5,7 @@
 
 #include <grainczm/base/exceptions.h>
 #include <grainczm/cohesive_law/softening_function.h>
+#include <grainczm/mesh/grain_mesh.h>
 #include <grainczm/solvers/explicit_dynamics.h>
 
 #include "model_fixtures.h"
@@ -117,6 +118,61 @@ TEST(Explicit, PullingTwoBlocksApartCostsTheLawsWork)
   EXPECT_NEAR(platen, expected, 0.02 * expected);
   EXPECT_NEAR(specimen.model->interface_work(), expected, 0.02 * expected);
   EXPECT_LT(energy_balance_error(*specimen.model, solver), 0.01);
+}
+
+TEST(Explicit, NodalMassScalingLiftsTheStepOfThePoorElements)
+{
+  // A gmsh mesh of Voronoi grains has a few small or badly shaped elements
+  // that alone set the stable step. The scaling makes their nodes heavier so
+  // that Delta t follows the rest of the mesh, at a small fraction of the
+  // mass, and the stress after a stage to equilibrium stays the same.
+  const auto         materials = rock(2.3e5);
+  Geometry::Specimen rectangle;
+  rectangle.shape  = Geometry::Specimen::Shape::rectangle;
+  rectangle.width  = 6e-3;
+  rectangle.height = 12e-3;
+  Geometry::TessellationParameters grains{
+    Geometry::TessellationParameters::Kind::voronoi, 1, 1., 0.1, 0.2};
+  const Geometry::GrainStructure structure(rectangle, grains, materials);
+  const std::string              path = ::testing::TempDir() + "nodal.msh";
+  {
+    std::ofstream out(path);
+    Mesh::mesh_grain_structure(
+      structure,
+      Mesh::MeshParameters{Mesh::MeshParameters::ElementType::quadrilateral,
+                           3.,
+                           0.})
+      .write_msh(out, materials);
+  }
+  const auto run = [&](const double nodal_mass_scaling) {
+    dealii::Triangulation<2> triangulation;
+    const auto data = Mesh::read_grain_mesh(path, materials, triangulation);
+    Model::ModelParameters parameters{
+      false, Model::ModelParameters::PlatenCondition::frictionless};
+    Model::GrainModel<2> model(triangulation, data, materials, parameters);
+    Solvers::ExplicitParameters explicit_parameters;
+    explicit_parameters.nodal_mass_scaling   = nodal_mass_scaling;
+    explicit_parameters.unbalanced_tolerance = 1e-7;
+    explicit_parameters.max_cycles           = 500000;
+    Solvers::ExplicitDynamics<2> solver(model, explicit_parameters);
+    const double                 strain = 1e-5;
+    const auto result = solver.run_stage(strain * model.height());
+    EXPECT_TRUE(result.equilibrated) << "ratio " << result.unbalanced_ratio;
+    std::cout << "nodal mass scaling " << nodal_mass_scaling << ": "
+              << solver.time_step_report() << "; "
+              << result.moving_steps + result.cycling_steps << " steps"
+              << std::endl;
+    return std::make_tuple(solver.time_step(),
+                           solver.mass_added_by_nodal_scaling(),
+                           model.top_reaction() / model.width());
+  };
+  const auto [dt_off, added_off, stress_off] = run(0.);
+  const auto [dt_on, added_on, stress_on]    = run(0.5);
+  EXPECT_EQ(added_off, 0.);
+  EXPECT_GT(dt_on, 1.5 * dt_off);
+  EXPECT_GT(added_on, 0.);
+  EXPECT_LT(added_on, 0.01);
+  EXPECT_NEAR(stress_on, stress_off, 1e-3 * stress_off);
 }
 
 TEST(Explicit, BadParametersAreNamed)

@@ -1539,6 +1539,43 @@ namespace grainczm
     }
 
     template <int dim>
+    VectorType
+    GrainModel<dim>::stiffness_row_sums() const
+    {
+      VectorType              sums(rhs);
+      const Epetra_CrsMatrix &epetra = system_matrix.trilinos_matrix();
+      double                 *out    = sums.trilinos_vector()[0];
+      const Epetra_BlockMap  &map    = sums.trilinos_vector().Map();
+      for (int r = 0; r < epetra.NumMyRows(); ++r)
+        {
+          const auto gid = epetra.RowMap().GID(r);
+          double     row = 0;
+          if (!is_prescribed[gid])
+            {
+              int     n;
+              double *values;
+              int    *indices;
+              epetra.ExtractMyRowView(r, n, values, indices);
+              for (int j = 0; j < n; ++j)
+                row += std::abs(values[j]);
+            }
+          out[map.LID(static_cast<int>(gid))] = row;
+        }
+      // The platens' penalty springs are left out: a node made heavy for
+      // them would be a slow oscillator once it lifts off the platen.
+      for (const auto &node : contact_nodes)
+        if (node.owned && node.normal_force >= 0)
+          for (const auto dof : {node.dof_x, node.dof_y})
+            if (!is_prescribed[dof])
+              {
+                const int lid = map.LID(static_cast<int>(dof));
+                out[lid] =
+                  std::max(0., out[lid] - contact_stiffness * node.weight);
+              }
+      return sums;
+    }
+
+    template <int dim>
     double
     GrainModel<dim>::mean_boundary_force() const
     {

@@ -11,6 +11,7 @@
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -61,6 +62,16 @@ namespace grainczm
                         "Densities are multiplied by this factor; Delta t "
                         "grows with its square root (quasi-static runs "
                         "only) [-].");
+      prm.declare_entry("Nodal mass scaling",
+                        "0.5",
+                        Patterns::Double(0, 1),
+                        "Each DoF whose own stable step (2 / sqrt of its "
+                        "Gershgorin row of grains and interfaces over its "
+                        "mass) is below this fraction of the median DoF's "
+                        "is made heavier until it is not, so that the few "
+                        "smallest or worst-shaped elements no longer set "
+                        "Delta t (doc/explicit.md); the platens' penalty "
+                        "springs are left out. 0: off [-].");
       prm.declare_entry("Platen velocity (m/s)",
                         "0.02",
                         Patterns::Double(0),
@@ -112,6 +123,7 @@ namespace grainczm
       local_damping             = prm.get_double("Local damping coefficient");
       viscous_damping           = prm.get_double("Viscous damping (1/s)");
       mass_scaling              = prm.get_double("Mass scaling");
+      nodal_mass_scaling        = prm.get_double("Nodal mass scaling");
       platen_velocity           = prm.get_double("Platen velocity (m/s)");
       staged                    = prm.get("Loading") == "staged";
       unbalanced_tolerance      = prm.get_double("Unbalanced force tolerance");
@@ -160,7 +172,64 @@ namespace grainczm
                                            model.get_communicator());
       model.set_platen_shortening(0.);
       model.apply_boundary_values(u);
+      if (parameters.nodal_mass_scaling > 0)
+        scale_nodal_masses();
       update_time_step();
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::scale_nodal_masses()
+    {
+      model.assemble(u, true);
+      const Model::VectorType rows = model.stiffness_row_sums();
+      const double           *r    = rows.trilinos_vector()[0];
+      double                 *m    = mass.trilinos_vector()[0];
+      const unsigned int      n    = free_mask.size();
+      std::vector<double>     local_steps;
+      for (unsigned int i = 0; i < n; ++i)
+        if (free_mask[i] > 0 && r[i] > 0)
+          local_steps.push_back(2. / std::sqrt(r[i] / m[i]));
+      std::vector<double> steps_all;
+      for (const auto &part :
+           dealii::Utilities::MPI::all_gather(model.get_communicator(),
+                                              local_steps))
+        steps_all.insert(steps_all.end(), part.begin(), part.end());
+      if (steps_all.empty())
+        return;
+      std::sort(steps_all.begin(), steps_all.end());
+      const auto quantile = [&](const double q) {
+        return steps_all[static_cast<std::size_t>(q * (steps_all.size() - 1))];
+      };
+      const double target = parameters.nodal_mass_scaling * quantile(0.5);
+      double       added = 0, total = 0;
+      unsigned int heavier = 0;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          total += m[i];
+          if (free_mask[i] > 0 && r[i] > 0)
+            {
+              const double needed = r[i] * target * target / 4.;
+              if (needed > m[i])
+                {
+                  added += needed - m[i];
+                  m[i]                 = needed;
+                  free_inverse_mass[i] = 1. / needed;
+                  ++heavier;
+                }
+            }
+        }
+      const MPI_Comm comm = model.get_communicator();
+      added_mass_fraction = dealii::Utilities::MPI::sum(added, comm) /
+                            dealii::Utilities::MPI::sum(total, comm);
+      std::ostringstream out;
+      out << "nodal mass scaling: DoF steps (min / 1 % / 10 % / median) "
+          << quantile(0) << " / " << quantile(0.01) << " / " << quantile(0.1)
+          << " / " << quantile(0.5) << " s; "
+          << dealii::Utilities::MPI::sum(heavier, comm)
+          << " DoFs made heavier, the mass by " << 100. * added_mass_fraction
+          << " %; ";
+      mass_report = out.str();
     }
 
     template <int dim>
@@ -171,7 +240,8 @@ namespace grainczm
       const auto [full, grains] = model.max_frequency_squared(mass);
       const double       stable = 2. / std::sqrt(full);
       std::ostringstream out;
-      out << "stable limit 2/omega_max = " << stable << " s (omega_max from "
+      out << mass_report << "stable limit 2/omega_max = " << stable
+          << " s (omega_max from "
           << "the Gershgorin bound of M^-1 K); the grains alone would allow "
           << 2. / std::sqrt(grains) << " s, so the limit comes from "
           << (full > 1.01 * grains ? "the interface springs and contact" :
@@ -340,6 +410,13 @@ namespace grainczm
     ExplicitDynamics<dim>::time() const
     {
       return current_time;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::mass_added_by_nodal_scaling() const
+    {
+      return added_mass_fraction;
     }
 
     template <int dim>

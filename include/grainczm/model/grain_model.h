@@ -357,6 +357,12 @@ namespace grainczm
       std::pair<double, double>
       max_frequency_squared(const VectorType &mass) const;
 
+      /// sum_j |K_ij| of each owned row of the last assembled tangent
+      /// without the platens' penalty springs, 0 on prescribed DoFs: each
+      /// DoF's share of the Gershgorin bound of the grains and interfaces.
+      VectorType
+      stiffness_row_sums() const;
+
       /// Mean magnitude of the forces the platens and supports apply, per
       /// loaded DoF (reactions on the prescribed DoFs, contact forces on the
       /// nodes in contact) [N/m]; 0 when nothing is loaded.

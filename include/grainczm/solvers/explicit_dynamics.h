@@ -28,10 +28,12 @@ namespace grainczm
         viscous, ///< mass proportional: -c m v
         kinetic, ///< velocities zeroed at each peak of the kinetic energy
         none
-      } damping                    = Damping::local;
-      double       local_damping   = 0.8;  ///< alpha [-]
-      double       viscous_damping = 0.;   ///< c [1/s]
-      double       mass_scaling    = 1.;   ///< densities multiplied by [-]
+      } damping              = Damping::local;
+      double local_damping   = 0.8; ///< alpha [-]
+      double viscous_damping = 0.;  ///< c [1/s]
+      double mass_scaling    = 1.;  ///< densities multiplied by [-]
+      double nodal_mass_scaling =
+        0.5; ///< target step over the median DoF's [-]
       double       platen_velocity = 0.02; ///< [m/s]
       bool         staged          = true; ///< stop and cycle after each stage
       double       unbalanced_tolerance = 1e-5; ///< mean unbalanced-force ratio
@@ -83,6 +85,9 @@ namespace grainczm
       time() const;
       double
       time_step() const;
+      /// The mass that Nodal mass scaling added, over the specimen's [-].
+      double
+      mass_added_by_nodal_scaling() const;
       double
       platen_displacement() const;
       double
@@ -121,6 +126,8 @@ namespace grainczm
       step(const double speed);
       void
       update_time_step();
+      void
+      scale_nodal_masses();
       /// (top - bottom platen force) / their mean; 0 without load.
       /// Collective.
       double
@@ -137,8 +144,9 @@ namespace grainczm
       double        dt, current_time = 0, platen = 0, damping_energy = 0;
       double        last_ratio = 1., last_kinetic = 0.;
       double        initial_frequency_squared = 0.;
+      double        added_mass_fraction       = 0.;
       unsigned long steps                     = 0;
-      std::string   report;
+      std::string   report, mass_report;
     };
   } // namespace Solvers
 } // namespace grainczm
