@@ -7,6 +7,35 @@ bash scripts/install.sh
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(free -g | awk '/Mem:/{print $2}') GiB"
 echo "date: $(date -u +%Y-%m-%d)  commit: $(git rev-parse --short HEAD 2> /dev/null || echo none)"
 echo
+
+# The seed's full-size specimens through failure (issue 22):
+#   bash scripts/benchmark.sh full-size
+# runs only these, one after the other on 2 processes, and prints each
+# one's time step, peak, stages and wall time.
+if [ "${1:-}" = full-size ]; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  peak() {
+    awk -F, 'NR > 1 { if ($3 > p) { p = $3; s = $1 } n++ }
+      END { printf "  peak %.4g MPa at stage %d of %d\n", p / 1e6, s, n }' "$1"
+  }
+  echo "full-size 50 mm disc (recalibrated), to its splitting drop"
+  start=$(date +%s)
+  mpirun -np 2 ./build/grainczm suite prm/benchmarks/suite_full_brazilian.prm > /dev/null
+  grep -E "^Explicit|^Done" output/benchmarks/suite_full_brazilian/brazilian/log.txt | cut -c1-400
+  peak output/benchmarks/suite_full_brazilian/brazilian/statistics.csv
+  echo "  whole command: $(( $(date +%s) - start )) s"
+  for prm in explicit_ucs_post_peak_factor_2 explicit_ucs_post_peak; do
+    echo
+    echo "$prm (recalibrated), to 50 % post-peak"
+    start=$(date +%s)
+    mpirun -np 2 ./build/grainczm run prm/benchmarks/$prm.prm > /dev/null
+    grep -E "^Model|^Explicit|^Done" output/benchmarks/$prm/log.txt | cut -c1-400
+    peak output/benchmarks/$prm/statistics.csv
+    echo "  whole command: $(( $(date +%s) - start )) s"
+  done
+  exit 0
+fi
+
 ./build/benchmark_law prm/benchmarks/law.prm
 
 echo

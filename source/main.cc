@@ -6,6 +6,7 @@
 #include <grainczm/base/parameter_file.h>
 #include <grainczm/base/parameter_listing.h>
 #include <grainczm/commands/commands.h>
+#include <grainczm/run/interruption.h>
 
 #include <iostream>
 #include <string>
@@ -38,6 +39,7 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  grainczm::Run::install_interruption_handlers();
   try
     {
       const std::vector<std::string> args(argv + 1, argv + argc);
@@ -72,6 +74,12 @@ main(int argc, char **argv)
       if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
         std::cerr << "grainczm: error: " << error.what() << std::endl;
       return 1;
+    }
+  catch (const grainczm::Interrupted &error)
+    {
+      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+        std::cerr << "grainczm: " << error.what() << std::endl;
+      return 128 + error.signal;
     }
   catch (const grainczm::NumericalFault &error)
     {

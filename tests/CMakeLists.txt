@@ -323,6 +323,15 @@ add_test(NAME cli.resume_same_stages
 set_tests_properties(cli.resume_same_stages PROPERTIES
   PASS_REGULAR_EXPRESSION "resumed run identical to the straight one: 7 lines"
   PROCESSORS 2 RESOURCE_LOCK output/test_resume)
+# SIGTERM and SIGINT stop a run after its stage with a checkpoint; the
+# resume gives the straight run's stages; 2 processes stop together.
+add_test(NAME cli.interrupt_and_resume
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_interrupt.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.interrupt_and_resume PROPERTIES
+  PASS_REGULAR_EXPRESSION "interrupted runs stop, say how to go on and resume"
+  PROCESSORS 2 RESOURCE_LOCK output/test_interrupt)
 # The same for the implicit solver, stopped inside a relaxation.
 add_test(NAME cli.resume_implicit_same_steps
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_resume_implicit.sh $<TARGET_FILE:grainczm>

@@ -8,6 +8,7 @@
 #include <grainczm/commands/commands.h>
 #include <grainczm/lab/suite.h>
 #include <grainczm/materials/material_library.h>
+#include <grainczm/run/interruption.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -89,9 +90,15 @@ namespace grainczm
       // A test's error, kept while the other groups finish theirs: a group
       // that threw on its own would leave the others waiting for it.
       std::string error;
+      // Likewise a signal's stop: every group finishes its step, then all
+      // stop together.
+      int               interruption = 0;
+      const std::string how_to_resume =
+        " The suite: Suite/Resume = true in its file goes on, reading back "
+        "the tests that are done.";
       for (unsigned int i = 0; i < tests.size(); ++i)
         {
-          if (!groups.runs(i) || !error.empty())
+          if (!groups.runs(i) || !error.empty() || interruption != 0)
             continue;
           const auto &test = tests[i];
           try
@@ -133,6 +140,12 @@ namespace grainczm
                     }
                 }
             }
+          catch (const Interrupted &e)
+            {
+              if (!groups.side_by_side())
+                throw Interrupted(e.signal, e.what() + how_to_resume);
+              interruption = e.signal;
+            }
           catch (const InputError &e)
             {
               if (!groups.side_by_side())
@@ -148,6 +161,12 @@ namespace grainczm
         }
       if (groups.side_by_side())
         {
+          if (const int signal =
+                dealii::Utilities::MPI::max(interruption, world))
+            throw Interrupted(signal,
+                              "interrupted by " + Run::signal_name(signal) +
+                                "; each test stopped has its checkpoint." +
+                                how_to_resume);
           for (const auto &message :
                dealii::Utilities::MPI::all_gather(world, error))
             if (!message.empty())

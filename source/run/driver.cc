@@ -14,6 +14,7 @@
 #include <grainczm/output/snapshots.h>
 #include <grainczm/output/statistics_table.h>
 #include <grainczm/run/driver.h>
+#include <grainczm/run/interruption.h>
 #include <grainczm/run/log.h>
 #include <grainczm/run/parameters.h>
 #include <grainczm/run/resume.h>
@@ -434,6 +435,19 @@ namespace grainczm
                   << " MPa is below " << run.stop_fraction << " of the peak "
                   << peak_stress * 1e-6 << " MPa.\n";
               break;
+            }
+          if (const int signal = requested_interruption(communicator))
+            {
+              save(false);
+              const std::string message =
+                "interrupted by " + signal_name(signal) + " after " + name +
+                " " + std::to_string(step) + "; its checkpoint is in " +
+                checkpoint.directory().string() +
+                ", and 'grainczm resume' with the same run file (or "
+                "Run/Resume = true) goes on from it.";
+              log << "Stopped: " << message << "\n";
+              log.flush();
+              throw Interrupted(signal, message);
             }
           if (run.checkpoint_every > 0 && step % run.checkpoint_every == 0 &&
               !stepper->reached_end(step))

@@ -32,6 +32,21 @@ namespace grainczm
         : std::runtime_error(message)
     {}
   };
+
+  /**
+   * A run stopped by SIGINT, SIGTERM or SIGUSR1 after its current step,
+   * with a checkpoint written; the message says how to go on. main()
+   * prints it and exits with status 128 + the signal's number.
+   */
+  class Interrupted : public std::runtime_error
+  {
+  public:
+    Interrupted(const int signal, const std::string &message)
+        : std::runtime_error(message)
+        , signal(signal)
+    {}
+    int signal;
+  };
 } // namespace grainczm
 
 #endif
