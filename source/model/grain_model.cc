@@ -102,6 +102,20 @@ namespace grainczm
 
     namespace
     {
+      /// sum_j |K_ij| of one locally stored row: a DoF's Gershgorin row.
+      double
+      absolute_row_sum(const Epetra_CrsMatrix &matrix, const int local_row)
+      {
+        int     n;
+        double *values;
+        int    *indices;
+        matrix.ExtractMyRowView(local_row, n, values, indices);
+        double sum = 0;
+        for (int j = 0; j < n; ++j)
+          sum += std::abs(values[j]);
+        return sum;
+      }
+
       /// The communicator of a parallel triangulation, MPI_COMM_SELF for a
       /// serial one (every process then holds the whole problem).
       template <int dim>
@@ -1522,16 +1536,8 @@ namespace grainczm
         for (int r = 0; r < epetra.NumMyRows(); ++r)
           {
             const auto gid = epetra.RowMap().GID(r);
-            if (is_prescribed[gid])
-              continue;
-            int     n;
-            double *values;
-            int    *indices;
-            epetra.ExtractMyRowView(r, n, values, indices);
-            double row = 0;
-            for (int j = 0; j < n; ++j)
-              row += std::abs(values[j]);
-            bound = std::max(bound, row / mass[gid]);
+            if (!is_prescribed[gid])
+              bound = std::max(bound, absolute_row_sum(epetra, r) / mass[gid]);
           }
         return Utilities::MPI::max(bound, communicator);
       };
@@ -1549,22 +1555,15 @@ namespace grainczm
       for (int r = 0; r < epetra.NumMyRows(); ++r)
         {
           const auto gid = epetra.RowMap().GID(r);
-          double     row = 0;
-          if (!is_prescribed[gid])
-            {
-              int     n;
-              double *values;
-              int    *indices;
-              epetra.ExtractMyRowView(r, n, values, indices);
-              for (int j = 0; j < n; ++j)
-                row += std::abs(values[j]);
-            }
-          out[map.LID(static_cast<int>(gid))] = row;
+          out[map.LID(static_cast<int>(gid))] =
+            is_prescribed[gid] ? 0. : absolute_row_sum(epetra, r);
         }
       // The platens' penalty springs are left out: a node made heavy for
-      // them would be a slow oscillator once it lifts off the platen.
+      // them would be a slow oscillator once it lifts off the platen. (At
+      // the start, where the explicit solver asks, every contact node
+      // touches its platen, so its row holds the spring.)
       for (const auto &node : contact_nodes)
-        if (node.owned && node.normal_force >= 0)
+        if (node.owned)
           for (const auto dof : {node.dof_x, node.dof_y})
             if (!is_prescribed[dof])
               {
