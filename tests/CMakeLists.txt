@@ -142,14 +142,23 @@ grainczm_compare_runs(explicit_mpi_same_states 1e-3
   run_explicit_np2.prm output/test_explicit_np2 2)
 set_tests_properties(cli.explicit_mpi_same_states PROPERTIES
   ENVIRONMENT "COLUMNS=1-8,10-20")
-# Explicit against implicit on the same specimen: the end-of-stage stresses
-# match the implicit steps to 2e-3 (the lateral strain, the slowest mode
-# to settle, differs most).
+# Explicit against implicit on the same specimen: the end-of-stage stresses,
+# reactions and energies match the implicit steps to 2e-3. The lateral
+# strain (and so the volumetric one) is compared to 1e-2: with platen
+# friction the equilibrium is not unique, and the dynamic path leaves the
+# ends' slip a little different from the proportional static path's (the
+# explicit run converged to a ratio of 1e-7 stays 0.6 % off; doc/explicit.md).
 grainczm_compare_runs(explicit_matches_implicit 2e-3
   run_small.prm output/test_run 1
   run_explicit.prm output/test_explicit_np1 1)
 set_tests_properties(cli.explicit_matches_implicit PROPERTIES
-  ENVIRONMENT "COLUMNS=1-8,10-20"
+  ENVIRONMENT "COLUMNS=1-4,7-8,10-20"
+  RESOURCE_LOCK "output/test_run;output/test_explicit_np1")
+grainczm_compare_runs(explicit_matches_implicit_lateral_strain 1e-2
+  run_small.prm output/test_run 1
+  run_explicit.prm output/test_explicit_np1 1)
+set_tests_properties(cli.explicit_matches_implicit_lateral_strain PROPERTIES
+  ENVIRONMENT "COLUMNS=5-6"
   RESOURCE_LOCK "output/test_run;output/test_explicit_np1")
 
 grainczm_expect_error(run_explicit_zero_velocity "Platen velocity \\(m/s\\) must be > 0"
@@ -325,6 +334,14 @@ set_tests_properties(cli.resume_same_stages PROPERTIES
   PROCESSORS 2 RESOURCE_LOCK output/test_resume)
 # SIGTERM and SIGINT stop a run after its stage with a checkpoint; the
 # resume gives the straight run's stages; 2 processes stop together.
+# Where a run is: plain progress lines, or one line rewritten in place.
+add_test(NAME cli.progress_line
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_progress.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.progress_line PROPERTIES
+  PASS_REGULAR_EXPRESSION "progress shown as plain lines and as a terminal line"
+  RESOURCE_LOCK output/test_progress)
 add_test(NAME cli.interrupt_and_resume
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_interrupt.sh $<TARGET_FILE:grainczm>
           ${CMAKE_SOURCE_DIR}/tests/cli

@@ -175,6 +175,71 @@ TEST(Explicit, NodalMassScalingLiftsTheStepOfThePoorElements)
   EXPECT_NEAR(stress_on, stress_off, 1e-3 * stress_off);
 }
 
+TEST(Explicit, PlatenSpringsTakenImplicitlyLeaveTheStepAndTheEquilibrium)
+{
+  // The platens' penalty springs are integrated implicitly, so a three
+  // times stiffer contact leaves the stable step as it is (taken
+  // explicitly, it would shorten it), and the stage still ends in the
+  // static equilibrium of the same penalty model, Newton's, with the energy
+  // balanced: the implicit springs' loss is booked as damping.
+  const auto         materials = rock(2.3e5);
+  Geometry::Specimen rectangle;
+  rectangle.shape  = Geometry::Specimen::Shape::rectangle;
+  rectangle.width  = 6e-3;
+  rectangle.height = 12e-3;
+  Geometry::TessellationParameters grains{
+    Geometry::TessellationParameters::Kind::voronoi, 1, 1., 0.1, 0.2};
+  const Geometry::GrainStructure structure(rectangle, grains, materials);
+  const std::string              path = ::testing::TempDir() + "springs.msh";
+  {
+    std::ofstream out(path);
+    Mesh::mesh_grain_structure(
+      structure,
+      Mesh::MeshParameters{Mesh::MeshParameters::ElementType::quadrilateral,
+                           3.,
+                           0.})
+      .write_msh(out, materials);
+  }
+  const double strain = 1e-5;
+  const auto   run    = [&](const double contact_factor) {
+    Model::ModelParameters contact{
+      false, Model::ModelParameters::PlatenCondition::contact};
+    contact.contact_stiffness_factor = contact_factor;
+    dealii::Triangulation<2> triangulation;
+    const auto data = Mesh::read_grain_mesh(path, materials, triangulation);
+    // The static solution of the same model.
+    Model::GrainModel<2> static_model(triangulation, data, materials, contact);
+    Model::VectorType    static_u = static_model.create_vector();
+    static_model.set_platen_shortening(strain * static_model.height());
+    EXPECT_TRUE(
+      Solvers::newton_step(static_model, static_u, newton_parameters(1e-10, 30))
+        .converged);
+    const double static_stress =
+      static_model.top_reaction() / static_model.width();
+
+    Model::GrainModel<2>        model(triangulation, data, materials, contact);
+    Solvers::ExplicitParameters parameters;
+    parameters.unbalanced_tolerance = 1e-8;
+    parameters.max_cycles           = 500000;
+    Solvers::ExplicitDynamics<2> solver(model, parameters);
+    const auto result = solver.run_stage(strain * model.height());
+    EXPECT_TRUE(result.equilibrated) << "ratio " << result.unbalanced_ratio;
+    const double stress = model.top_reaction() / model.width();
+    std::cout << "contact factor " << contact_factor << ": "
+              << solver.time_step_report() << "; "
+              << result.moving_steps + result.cycling_steps << " steps; stress "
+              << stress << " Pa against Newton's " << static_stress << " Pa"
+              << std::endl;
+    EXPECT_NEAR(stress, static_stress, 1e-3 * std::abs(static_stress));
+    EXPECT_LT(energy_balance_error(model, solver), 0.01);
+    return solver.time_step();
+  };
+  const double dt_10 = run(10.);
+  const double dt_30 = run(30.);
+  // (Delta t follows the interfaces' Bandis stiffness through the stage.)
+  EXPECT_NEAR(dt_30, dt_10, 1e-3 * dt_10);
+}
+
 TEST(Explicit, BadParametersAreNamed)
 {
   const auto message = [](const std::string &entry, const std::string &value) {

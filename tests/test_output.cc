@@ -1,13 +1,16 @@
 // The statistics table on disk: every row in CSV, text and HDF5 as soon as
-// it is added.
+// it is added; the progress line on the console.
 #include <deal.II/base/hdf5.h>
 #include <deal.II/lac/full_matrix.h>
 
+#include <grainczm/base/exceptions.h>
 #include <grainczm/output/statistics_table.h>
+#include <grainczm/run/progress_line.h>
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 #include <string>
 
 TEST(StatisticsTable, RowsReachEveryFileAsTheyAreAdded)
@@ -36,5 +39,61 @@ TEST(StatisticsTable, RowsReachEveryFileAsTheyAreAdded)
       while (std::getline(csv, line))
         ++lines;
       EXPECT_EQ(lines, step + 1); // header + rows
+    }
+}
+
+TEST(ProgressLine, PlainLinesAreWholeLinesAtMostOnePerInterval)
+{
+  using grainczm::Run::ProgressLine;
+  std::ostringstream every, rationed;
+  ProgressLine       all(ProgressLine::Mode::lines, "ucs", 0., every);
+  all.show("stage 1 of 4");
+  all.show("stage 2 of 4");
+  all.clear(); // nothing to erase in a plain line
+  EXPECT_EQ(every.str(), "ucs: stage 1 of 4\nucs: stage 2 of 4\n");
+  // A long interval: the first line shows, the next not yet.
+  ProgressLine few(ProgressLine::Mode::lines, "", 1e6, rationed);
+  few.show("first");
+  EXPECT_FALSE(few.due());
+  few.show("second");
+  EXPECT_EQ(rationed.str(), "first\n");
+}
+
+TEST(ProgressLine, TerminalLineIsRewrittenInPlaceAndCutToTheWidth)
+{
+  using grainczm::Run::ProgressLine;
+  std::ostringstream out;
+  ProgressLine       line(ProgressLine::Mode::terminal, "", 0., out);
+  // Standard output is not a terminal under ctest: 80 columns are assumed,
+  // and a longer line is cut so that it cannot wrap.
+  line.show(std::string(200, 'x'));
+  EXPECT_EQ(out.str(), "\r\033[K" + std::string(79, 'x'));
+  // Within a quarter of a second nothing is rewritten.
+  line.show("too soon");
+  EXPECT_EQ(out.str(), "\r\033[K" + std::string(79, 'x'));
+  // Other output first erases the line, once.
+  line.clear();
+  line.clear();
+  EXPECT_EQ(out.str(), "\r\033[K" + std::string(79, 'x') + "\r\033[K");
+  std::ostringstream off_out;
+  ProgressLine       off(ProgressLine::Mode::off, "", 0., off_out);
+  off.show("never");
+  EXPECT_TRUE(off_out.str().empty());
+}
+
+TEST(ProgressLine, AnUnknownModeIsANamedError)
+{
+  using grainczm::Run::ProgressLine;
+  EXPECT_EQ(ProgressLine::mode_of("lines"), ProgressLine::Mode::lines);
+  EXPECT_EQ(ProgressLine::mode_of("off"), ProgressLine::Mode::off);
+  try
+    {
+      ProgressLine::mode_of("sometimes");
+      FAIL() << "no error";
+    }
+  catch (const grainczm::InputError &error)
+    {
+      EXPECT_NE(std::string(error.what()).find("Run/Progress"),
+                std::string::npos);
     }
 }

@@ -129,7 +129,8 @@ namespace grainczm
     run_run(const ParameterFile &file,
             const bool           resume,
             const MPI_Comm       communicator,
-            const bool           console)
+            const bool           console,
+            const std::string   &label)
     {
       ParameterHandler prm;
       read_run_file(prm, file);
@@ -139,7 +140,7 @@ namespace grainczm
           prm.set("Resume", true);
           prm.leave_subsection();
         }
-      Run::run(prm, default_parameter_text(file), communicator, console);
+      Run::run(prm, default_parameter_text(file), communicator, console, label);
     }
   } // namespace Commands
 } // namespace grainczm

@@ -122,7 +122,10 @@ namespace grainczm
                 run_run(ParameterFile(run_file(test)),
                         progress.state == RunProgress::State::stopped,
                         groups.group(),
-                        !groups.side_by_side());
+                        !groups.side_by_side(),
+                        "test " + std::to_string(i + 1) + " of " +
+                          std::to_string(tests.size()) + " (" + test.name +
+                          ")");
               if (groups.leads())
                 {
                   const auto         r = measure_test(test);

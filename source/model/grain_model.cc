@@ -985,6 +985,17 @@ namespace grainczm
         platen_load_vector = dirichlet_platen_load;
       // Platens: node-to-plane penalty contact with Coulomb friction; the
       // contact force F on a node enters as internal force -F.
+      active_platen_springs.clear();
+      const Epetra_BlockMap &owned_map  = rhs.trilinos_vector().Map();
+      const auto             add_spring = [&](const types::global_dof_index dof,
+                                  const double                  k,
+                                  const double                  platen) {
+        if (!is_prescribed[dof])
+          active_platen_springs.push_back(
+            {static_cast<unsigned int>(owned_map.LID(static_cast<int>(dof))),
+             k,
+             platen});
+      };
       for (auto &node : contact_nodes)
         {
           if (!node.owned)
@@ -998,8 +1009,14 @@ namespace grainczm
           const double k           = contact_stiffness * node.weight;
           node.normal_force        = 0.;
           node.trial_anchor        = u_x;
+          node.touching            = false;
+          node.sticking            = false;
+          node.friction_coupling   = 0.;
           if (penetration < 0)
             continue; // open: no force, the friction spring follows the node
+          node.touching = true;
+          // The top platen's shortening deepens the penetration one for one.
+          add_spring(node.dof_y, k, node.top ? k : 0.);
           node.normal_force        = k * penetration;
           const double normal_sign = node.top ? -1. : 1.; // F_y direction
           f_local[node.ghost_y] -= normal_sign * node.normal_force;
@@ -1011,6 +1028,9 @@ namespace grainczm
             tangential = (tangential > 0 ? limit : -limit);
           node.trial_anchor =
             sliding ? u_x + tangential / k : node.committed_anchor;
+          node.sticking = !sliding;
+          if (!sliding)
+            add_spring(node.dof_x, k, 0.);
           f_local[node.ghost_x] -= tangential;
           if (with_tangent && node.top)
             {
@@ -1030,10 +1050,13 @@ namespace grainczm
               if (!sliding)
                 system_matrix.add(node.dof_x, node.dof_x, k);
               else
-                system_matrix.add(node.dof_x,
-                                  node.dof_y,
-                                  -(tangential > 0 ? 1. : -1.) *
-                                    parameters.platen_friction * k * dp);
+                {
+                  node.friction_coupling = -(tangential > 0 ? 1. : -1.) *
+                                           parameters.platen_friction * k * dp;
+                  system_matrix.add(node.dof_x,
+                                    node.dof_y,
+                                    node.friction_coupling);
+                }
             }
         }
       // The reverse of the ghost import, adding the owned entries too.
@@ -1528,20 +1551,27 @@ namespace grainczm
     {
       // Gershgorin: every eigenvalue of M^-1 K lies below the largest
       // sum_j |K_ij| / m_i. Of the tangent (grains, interface springs with
-      // their current Bandis stiffness, contact penalty) and of the grains
+      // their current Bandis stiffness; the platens' springs, which the
+      // explicit solver takes implicitly, left out) and of the grains
       // alone, to tell what limits the time step.
-      const auto row_bound = [&](const MatrixType &matrix) {
-        const Epetra_CrsMatrix &epetra = matrix.trilinos_matrix();
-        double                  bound  = 0;
-        for (int r = 0; r < epetra.NumMyRows(); ++r)
-          {
-            const auto gid = epetra.RowMap().GID(r);
-            if (!is_prescribed[gid])
-              bound = std::max(bound, absolute_row_sum(epetra, r) / mass[gid]);
-          }
-        return Utilities::MPI::max(bound, communicator);
-      };
-      return {row_bound(system_matrix), row_bound(grain_stiffness)};
+      const VectorType rows  = stiffness_row_sums();
+      const double    *r     = rows.trilinos_vector()[0];
+      const double    *m     = mass.trilinos_vector()[0];
+      double           bound = 0;
+      for (unsigned int i = 0; i < rows.locally_owned_size(); ++i)
+        if (r[i] > 0)
+          bound = std::max(bound, r[i] / m[i]);
+      const Epetra_CrsMatrix &grains       = grain_stiffness.trilinos_matrix();
+      double                  grains_bound = 0;
+      for (int row = 0; row < grains.NumMyRows(); ++row)
+        {
+          const auto gid = grains.RowMap().GID(row);
+          if (!is_prescribed[gid])
+            grains_bound =
+              std::max(grains_bound, absolute_row_sum(grains, row) / mass[gid]);
+        }
+      return {Utilities::MPI::max(bound, communicator),
+              Utilities::MPI::max(grains_bound, communicator)};
     }
 
     template <int dim>
@@ -1558,20 +1588,39 @@ namespace grainczm
           out[map.LID(static_cast<int>(gid))] =
             is_prescribed[gid] ? 0. : absolute_row_sum(epetra, r);
         }
-      // The platens' penalty springs are left out: a node made heavy for
-      // them would be a slow oscillator once it lifts off the platen. (At
-      // the start, where the explicit solver asks, every contact node
-      // touches its platen, so its row holds the spring.)
+      // The platens' penalty springs are left out: an explicit solver
+      // takes them implicitly (platen_springs()), and a node made heavy for
+      // them would be a slow oscillator once it lifts off the platen. A
+      // spring sits on its DoF's diagonal, which holds a positive grain
+      // stiffness too, so taking it off the magnitude is exact. (A sliding
+      // node's friction couples its x to its y: one way, which adds no
+      // frequency; that entry is left out too.)
+      for (const auto &spring : active_platen_springs)
+        out[spring.index] = std::max(0., out[spring.index] - spring.stiffness);
       for (const auto &node : contact_nodes)
-        if (node.owned)
-          for (const auto dof : {node.dof_x, node.dof_y})
-            if (!is_prescribed[dof])
-              {
-                const int lid = map.LID(static_cast<int>(dof));
-                out[lid] =
-                  std::max(0., out[lid] - contact_stiffness * node.weight);
-              }
+        if (node.owned && node.friction_coupling != 0. &&
+            !is_prescribed[node.dof_x])
+          {
+            const int row = epetra.RowMap().LID(static_cast<int>(node.dof_x));
+            const int col = epetra.ColMap().LID(static_cast<int>(node.dof_y));
+            int       n;
+            double   *values;
+            int      *indices;
+            epetra.ExtractMyRowView(row, n, values, indices);
+            for (int j = 0; j < n; ++j)
+              if (indices[j] == col)
+                out[map.LID(static_cast<int>(node.dof_x))] +=
+                  std::abs(values[j] - node.friction_coupling) -
+                  std::abs(values[j]);
+          }
       return sums;
+    }
+
+    template <int dim>
+    const std::vector<PlatenSpring> &
+    GrainModel<dim>::platen_springs() const
+    {
+      return active_platen_springs;
     }
 
     template <int dim>

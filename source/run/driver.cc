@@ -138,6 +138,21 @@ namespace grainczm
         return out.str();
       }
 
+      /// @p seconds as "1 h 5 min", "12 min 5 s" or "42 s".
+      std::string
+      clock_text(const double seconds)
+      {
+        const long         total = std::lround(seconds);
+        std::ostringstream out;
+        if (total >= 3600)
+          out << total / 3600 << " h " << (total % 3600) / 60 << " min";
+        else if (total >= 60)
+          out << total / 60 << " min " << total % 60 << " s";
+        else
+          out << total << " s";
+        return out.str();
+      }
+
       /// @p value as the log prints it.
       std::string
       text(const double value)
@@ -239,7 +254,8 @@ namespace grainczm
     run(dealii::ParameterHandler &prm,
         const std::string        &defaults,
         const MPI_Comm            communicator,
-        const bool                console)
+        const bool                console,
+        const std::string        &label)
     {
       Materials::MaterialLibrary materials;
       materials.parse_parameters(prm);
@@ -263,7 +279,17 @@ namespace grainczm
                                  "Run/Output directory",
                                  prm);
       });
-      Log log(out / "log.txt", root, console, run.resume);
+      // Tests of a suite run side by side share the console: plain lines.
+      const ProgressLine::Mode progress_mode =
+        console || run.progress == "off" ? ProgressLine::mode_of(run.progress) :
+                                           ProgressLine::Mode::lines;
+      Log log(out / "log.txt",
+              root,
+              console,
+              run.resume,
+              progress_mode,
+              label,
+              run.progress_interval);
 
       // Every process holds the whole mesh and owns a slab of it.
       const std::string mesh_file =
@@ -355,6 +381,38 @@ namespace grainczm
         });
       };
 
+      // The progress line: the step in progress, what the solver says of
+      // it, and the state after the last step (values every process has).
+      struct LastStep
+      {
+        double       stress = 0., wall = 0.;
+        double       seconds_left = -1.; ///< < 0: no estimate yet
+        unsigned int softening = 0, broken = 0;
+      } last;
+      const unsigned int n_nominal     = run.loading().n_steps;
+      const auto         show_progress = [&](const std::string &text) {
+        const double       now = timer.wall_time();
+        std::ostringstream line;
+        line << name << " " << step + 1 << " of " << n_nominal;
+        if (!text.empty())
+          line << ", " << text;
+        line.precision(4);
+        if (step > 0)
+          line << "; last " << last.stress * 1e-6 << " MPa, peak "
+               << peak_stress * 1e-6 << " MPa; points softening "
+               << last.softening << ", broken " << last.broken;
+        line << "; " << clock_text(wall_before + now);
+        if (last.seconds_left >= 0)
+          line << ", about "
+               << clock_text(
+                    std::max(0., last.seconds_left - (now - last.wall)))
+               << " left to the final platen displacement at this "
+                          "session's rate";
+        log.progress(line.str());
+      };
+      stepper->set_progress_report(
+        {[&]() { return log.progress_due(); }, show_progress});
+
       bool finished = true;
       while (!stepper->reached_end(step))
         {
@@ -418,6 +476,21 @@ namespace grainczm
             snapshot();
           if (std::abs(stress) > std::abs(peak_stress))
             peak_stress = stress;
+          {
+            const auto counts = model.crack_state_counts();
+            last.softening = last.broken = 0;
+            for (unsigned int s = 1; s < counts.size(); ++s)
+              (s < 4 ? last.softening : last.broken) += counts[s];
+            last.stress        = stress;
+            last.wall          = timer.wall_time();
+            const double moved = std::abs(outcome.platen_displacement -
+                                          start_displacement),
+                         to_go = std::abs(run.final_shortening -
+                                          outcome.platen_displacement);
+            last.seconds_left  = moved > 0 ? last.wall * to_go / moved : -1.;
+            if (log.progress_due())
+              show_progress("");
+          }
           const double drop = std::abs(last_stress) - std::abs(stress);
           last_stress       = stress;
           if (run.stop_drop > 0 && drop > run.stop_drop * std::abs(peak_stress))

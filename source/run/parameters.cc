@@ -86,8 +86,24 @@ namespace grainczm
         "on one process with the direct solver; MUMPS on several is not "
         "bitwise repeatable) come out as they would have in one run. "
         "Every parameter but Run/Maximum steps, Run/Checkpoint every "
-        "(stages), Run/Resume and Suite/Resume must be the checkpoint's, "
+        "(stages), Run/Resume, Run/Progress (and its interval) and "
+        "Suite/Resume must be the checkpoint's, "
         "and so must the number of MPI processes.");
+      prm.declare_entry("Progress",
+                        "auto",
+                        Patterns::Selection("auto|terminal|lines|off"),
+                        "How the run shows where it is between its log "
+                        "lines: terminal (one line rewritten in place: the "
+                        "stage or step, how far it has got, the stress, "
+                        "the cracks and the time left), lines (the same as "
+                        "plain lines, one every Progress interval), off; "
+                        "auto: terminal if standard output is one, lines "
+                        "otherwise. Tests of a suite run side by side "
+                        "show lines. May change on a resume.");
+      prm.declare_entry("Progress interval (s)",
+                        "10",
+                        Patterns::Double(0),
+                        "Seconds between two plain progress lines [s].");
       prm.declare_entry("Output directory",
                         "output/run",
                         Patterns::DirectoryName(),
@@ -103,16 +119,18 @@ namespace grainczm
       mesh_file = prm.get("Mesh file");
       final_shortening =
         prm.get_double("Final platen displacement (mm)") * 1e-3;
-      n_steps          = prm.get_integer("Number of steps");
-      solver           = prm.get("Solver");
-      max_cut_backs    = prm.get_integer("Maximum step cut-backs");
-      max_steps        = prm.get_integer("Maximum steps");
-      stop_fraction    = prm.get_double("Stop at fraction of peak stress");
-      stop_drop        = prm.get_double("Stop at drop within a step");
-      output_directory = prm.get("Output directory");
-      output_every     = prm.get_integer("Snapshot every (steps)");
-      checkpoint_every = prm.get_integer("Checkpoint every (stages)");
-      resume           = prm.get_bool("Resume");
+      n_steps           = prm.get_integer("Number of steps");
+      solver            = prm.get("Solver");
+      max_cut_backs     = prm.get_integer("Maximum step cut-backs");
+      max_steps         = prm.get_integer("Maximum steps");
+      stop_fraction     = prm.get_double("Stop at fraction of peak stress");
+      stop_drop         = prm.get_double("Stop at drop within a step");
+      output_directory  = prm.get("Output directory");
+      output_every      = prm.get_integer("Snapshot every (steps)");
+      checkpoint_every  = prm.get_integer("Checkpoint every (stages)");
+      resume            = prm.get_bool("Resume");
+      progress          = prm.get("Progress");
+      progress_interval = prm.get_double("Progress interval (s)");
       prm.leave_subsection();
       if (final_shortening == 0.)
         throw InputError("Run/Final platen displacement (mm) must not be 0: "

@@ -57,6 +57,8 @@ namespace grainczm
         {"Run", "Maximum steps", "0"},
         {"Run", "Checkpoint every (stages)", "0"},
         {"Run", "Resume", "false"},
+        {"Run", "Progress", "auto"},
+        {"Run", "Progress interval (s)", "10"},
         {"Run", "Output directory", "."},
         {"Suite", "Resume", "false"}};
       std::vector<std::string> kept;
@@ -122,8 +124,9 @@ namespace grainczm
           "' was written with other parameters; the first that differs: " +
           difference +
           ". Resume with the checkpoint's parameters (only Run/Maximum "
-          "steps, Run/Checkpoint every (stages), Run/Resume and "
-          "Suite/Resume may change), or start anew without Resume.");
+          "steps, Run/Checkpoint every (stages), Run/Resume, Run/Progress, "
+          "Run/Progress interval (s) and Suite/Resume may change), or "
+          "start anew without Resume.");
       if (record.finished)
         throw InputError("Run/Resume: the run in '" + out.string() +
                          "' ended at stage (explicit) or step (implicit) " +

@@ -29,8 +29,9 @@ namespace grainczm
                         "0.8",
                         Patterns::Double(0, 1),
                         "Delta t = factor x 2 / omega_max, omega_max from the "
-                        "Gershgorin bound of M^-1 K (grains, interface "
-                        "springs, contact) [-].");
+                        "Gershgorin bound of M^-1 K (grains and interface "
+                        "springs; the platens' penalty springs are taken "
+                        "implicitly and do not limit it) [-].");
       prm.declare_entry("Time step (s)",
                         "0",
                         Patterns::Double(0),
@@ -244,7 +245,7 @@ namespace grainczm
           << " s (omega_max from "
           << "the Gershgorin bound of M^-1 K); the grains alone would allow "
           << 2. / std::sqrt(grains) << " s, so the limit comes from "
-          << (full > 1.01 * grains ? "the interface springs and contact" :
+          << (full > 1.01 * grains ? "the interface springs" :
                                      "the grain elements");
       if (parameters.prescribed_time_step > 0)
         {
@@ -285,7 +286,18 @@ namespace grainczm
       // One pass over the DoFs (the step is bound by memory traffic):
       // prescribed DoFs have free_inverse_mass 0 and so keep v = 0, and
       // free_mask 0 keeps their reactions out of the unbalanced force.
-      double     sum_force = 0, kinetic = 0, dissipated = 0;
+      double sum_force = 0, kinetic = 0, dissipated = 0;
+      // The platens' penalty springs are taken implicitly (backward Euler):
+      // their force at u_n+1 is the force at u_n less k (dt v_new + the
+      // platen's travel in the step), so that m (v_new - v) = dt (f +
+      // damping - k dt v_new - k_platen speed dt). The stable step is then
+      // the grains' and interfaces' alone, and an equilibrium is the same as
+      // with the springs taken explicitly. Such a DoF is first stepped as
+      // any other, then stepped again from its old state.
+      const auto &springs = model.platen_springs();
+      spring_start.resize(springs.size());
+      for (unsigned int s = 0; s < springs.size(); ++s)
+        spring_start[s] = {{v[springs[s].index], x[springs[s].index]}};
       const auto advance = [&](const auto damping_of) {
         for (unsigned int i = 0; i < free_mask.size(); ++i)
           {
@@ -299,6 +311,38 @@ namespace grainczm
             kinetic += m[i] * v_mid * v_mid;
             v[i] = v_new;
             x[i] += dt * v_new;
+          }
+        for (unsigned int s = 0; s < springs.size(); ++s)
+          {
+            const unsigned int i      = springs[s].index;
+            const double       k      = springs[s].stiffness;
+            const double       travel = speed * dt;
+            const auto [v_old, x_old] = spring_start[s];
+            const double f            = force[i];
+            const double v_explicit   = v[i];
+            // Damping acts on the force that moves the DoF: the spring's at
+            // the new state, as the step without damping finds it.
+            const double effective_mass = m[i] + dt * dt * k;
+            const double v_undamped =
+              (m[i] * v_old + dt * (f - springs[s].platen_stiffness * travel)) /
+              effective_mass;
+            const double moving_force =
+              f - springs[s].platen_stiffness * travel - dt * k * v_undamped;
+            const double damping = damping_of(moving_force, v_old, i);
+            const double v_new   = v_undamped + dt * damping / effective_mass;
+            const double mid_explicit = 0.5 * (v_old + v_explicit),
+                         mid          = 0.5 * (v_old + v_new);
+            dissipated -= damping * (mid - mid_explicit) * dt;
+            // The model books the spring's work on the DoF with the mean of
+            // its forces before and after the step; the step applied the
+            // force after it. The difference is the implicit spring's loss.
+            const double increment = dt * v_new;
+            dissipated +=
+              0.5 * (k * increment + springs[s].platen_stiffness * travel) *
+              increment;
+            kinetic += m[i] * (mid * mid - mid_explicit * mid_explicit);
+            v[i] = v_new;
+            x[i] = x_old + increment;
           }
       };
       const double alpha = parameters.local_damping;
@@ -358,7 +402,8 @@ namespace grainczm
 
     template <int dim>
     StageResult
-    ExplicitDynamics<dim>::run_stage(const double increment)
+    ExplicitDynamics<dim>::run_stage(const double          increment,
+                                     const ProgressReport &progress)
     {
       StageResult result;
       // Whole steps at (about) the platen velocity; if Delta t changed on
@@ -368,8 +413,23 @@ namespace grainczm
       const unsigned int n_moving = std::max(
         1., std::ceil(distance / (parameters.platen_velocity * dt) - 1e-9));
       const double speed = increment / (n_moving * dt);
+      // The progress line is asked now and then: it reads the clock.
+      constexpr unsigned int report_every = 256;
+      const auto             ratio_text   = [&]() {
+        std::ostringstream out;
+        out.precision(2);
+        out << "unbalanced ratio " << last_ratio;
+        return out.str();
+      };
       for (unsigned int s = 0; s < n_moving; ++s)
-        step(speed);
+        {
+          step(speed);
+          if (s % report_every == 0)
+            progress([&]() {
+              return "moving, " + std::to_string(s + 1) + " of " +
+                     std::to_string(n_moving) + " time steps, " + ratio_text();
+            });
+        }
       platen = target;
       model.set_platen_shortening(platen);
       model.apply_boundary_values(u);
@@ -379,11 +439,26 @@ namespace grainczm
           {
             step(0.);
             ++result.cycling_steps;
-            if (last_ratio < parameters.unbalanced_tolerance &&
-                (parameters.platen_force_tolerance == 0. ||
-                 std::abs(platen_force_difference()) <
-                   parameters.platen_force_tolerance))
+            const bool ratio_met = last_ratio < parameters.unbalanced_tolerance;
+            if (ratio_met && parameters.platen_force_tolerance > 0.)
+              last_platen_difference = platen_force_difference();
+            if (ratio_met && (parameters.platen_force_tolerance == 0. ||
+                              std::abs(last_platen_difference) <
+                                parameters.platen_force_tolerance))
               break;
+            if (result.cycling_steps % report_every == 0)
+              progress([&]() {
+                std::ostringstream out;
+                out.precision(2);
+                out << "cycling, " << result.cycling_steps << " of at most "
+                    << parameters.max_cycles << ", " << ratio_text() << " (to "
+                    << parameters.unbalanced_tolerance << ")";
+                if (ratio_met)
+                  out << ", platen forces " << 100 * last_platen_difference
+                      << " % apart (to "
+                      << 100 * parameters.platen_force_tolerance << " %)";
+                return out.str();
+              });
           }
       // The state at the end: forces and history at the final u.
       model.assemble_and_commit(u);

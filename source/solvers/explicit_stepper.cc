@@ -61,8 +61,9 @@ namespace grainczm
         StepOutcome
         advance() override
         {
-          const StageResult result = solver.run_stage(increment);
-          StepOutcome       outcome;
+          const StageResult result =
+            solver.run_stage(increment, progress_report);
+          StepOutcome outcome;
           outcome.platen_displacement = solver.platen_displacement();
           const double external       = model.external_work();
           const double balance =

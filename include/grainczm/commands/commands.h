@@ -63,12 +63,14 @@ namespace grainczm
     run_run(const ParameterFile &file, const bool resume);
     /// The same on the processes of @p communicator only (a suite runs its
     /// tests side by side on groups of processes); @p console: echo the
-    /// log to standard output (it always goes to the run's log.txt).
+    /// log to standard output (it always goes to the run's log.txt);
+    /// @p label starts each progress line (the suite's test).
     void
     run_run(const ParameterFile &file,
             const bool           resume,
             const MPI_Comm       communicator,
-            const bool           console);
+            const bool           console,
+            const std::string   &label = "");
     /// `resume`: run_run(file, true).
     void
     run_resume(const ParameterFile &file);

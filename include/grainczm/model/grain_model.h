@@ -127,13 +127,31 @@ namespace grainczm
       bool                            top;    ///< which platen it meets
       /// Stick anchor of the friction spring (u_x where it sticks) [m].
       double committed_anchor = 0., trial_anchor = 0.;
-      double normal_force = 0.;          ///< trial, compression positive [N/m]
+      double normal_force = 0.; ///< trial, compression positive [N/m]
+      /// Trial state: the node touches its platen; and it sticks there (its
+      /// friction spring holds, rather than sliding at mu N).
+      bool touching = false, sticking = false;
+      /// What a sliding node's friction put into the tangent at (x, y) in
+      /// the last assembly with tangent (0 if none) [N/m^2].
+      double friction_coupling = 0.;
       bool   owned;                      ///< this process owns its DoFs
       int    ghost_x = -1, ghost_y = -1; ///< local indices, ghosted layout
       /// Displacement and contact force on the specimen (x, y), for the
       /// external work.
       std::array<double, 2> committed_u{}, trial_u{}, committed_force{},
         trial_force{};
+    };
+
+    /**
+     * A platen's penalty spring on one DoF: its force on the DoF at the
+     * next state is the force now less stiffness x (the DoF's increment)
+     * less platen_stiffness x (the top platen's further shortening).
+     */
+    struct PlatenSpring
+    {
+      unsigned int index;            ///< into this process's owned entries
+      double       stiffness;        ///< [N/m^2]
+      double       platen_stiffness; ///< [N/m^2]; 0 off the top platen
     };
 
     template <int dim>
@@ -352,8 +370,9 @@ namespace grainczm
       lumped_mass(const double mass_scaling) const;
 
       /// Gershgorin bounds of the largest eigenvalue of M^-1 K [1/s^2]: of
-      /// the last assembled tangent (first) and of the grains alone
-      /// (second), for the explicit time step.
+      /// the last assembled tangent without the platens' penalty springs
+      /// (first; see platen_springs()) and of the grains alone (second),
+      /// for the explicit time step.
       std::pair<double, double>
       max_frequency_squared(const VectorType &mass) const;
 
@@ -362,6 +381,16 @@ namespace grainczm
       /// DoF's share of the Gershgorin bound of the grains and interfaces.
       VectorType
       stiffness_row_sums() const;
+
+      /**
+       * The platens' penalty springs that act at the last assembled state:
+       * the normal spring of each free DoF whose node touches its platen,
+       * and the friction spring of each that sticks. Their force at the
+       * next state is known from this one (PlatenSpring), which lets an
+       * explicit solver take them implicitly.
+       */
+      const std::vector<PlatenSpring> &
+      platen_springs() const;
 
       /// Mean magnitude of the forces the platens and supports apply, per
       /// loaded DoF (reactions on the prescribed DoFs, contact forces on the
@@ -608,6 +637,8 @@ namespace grainczm
       std::vector<InterfacePoint<dim>>   points;
       std::vector<ContactNode>           contact_nodes;
       double                             contact_stiffness; ///< [Pa/m]
+      /// platen_springs(), filled by assemble().
+      std::vector<PlatenSpring> active_platen_springs;
       bool disc = false; ///< the specimen has a rim (Brazilian disc)
       std::vector<dealii::types::global_dof_index> top_y_dofs, bottom_y_dofs,
         left_x_dofs, right_x_dofs;

@@ -24,13 +24,16 @@ namespace grainczm
      *
      * @p prm holds the parsed run file (Materials and every run section),
      * @p defaults the default of every entry (ShortPRM text, to check a
-     * resume against a checkpoint of an older version).
+     * resume against a checkpoint of an older version). @p console: the
+     * log goes to standard output too (else the progress line is plain
+     * lines); @p label starts each progress line (a suite's test).
      */
     void
     run(dealii::ParameterHandler &prm,
         const std::string        &defaults,
         const MPI_Comm            communicator,
-        const bool                console);
+        const bool                console,
+        const std::string        &label = "");
   } // namespace Run
 } // namespace grainczm
 

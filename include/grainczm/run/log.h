@@ -1,6 +1,8 @@
 #ifndef grainczm_run_log_h
 #define grainczm_run_log_h
 
+#include <grainczm/run/progress_line.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -9,7 +11,8 @@ namespace grainczm
 {
   namespace Run
   {
-    /// Writes to the console and to log.txt, on process 0 only.
+    /// Writes to the console and to log.txt, on process 0 only, and keeps
+    /// the progress line (console only) out of the way of both.
     class Log
     {
     public:
@@ -19,9 +22,16 @@ namespace grainczm
       Log(const std::filesystem::path &file,
           const bool                   active,
           const bool                   console,
-          const bool                   append)
+          const bool                   append,
+          const ProgressLine::Mode     progress_mode = ProgressLine::Mode::off,
+          const std::string           &progress_prefix   = "",
+          const double                 progress_interval = 10.)
           : active(active)
           , console(console)
+          , progress_line(progress_mode,
+                          progress_prefix,
+                          progress_interval,
+                          std::cout)
       {
         if (active)
           this->file.open(file, append ? std::ios::app : std::ios::out);
@@ -34,10 +44,28 @@ namespace grainczm
         if (active)
           {
             if (console)
-              std::cout << value;
+              {
+                progress_line.clear();
+                std::cout << value;
+              }
             file << value;
           }
         return *this;
+      }
+
+      /// Whether progress() would show anything now (cheap).
+      bool
+      progress_due() const
+      {
+        return active && progress_line.due();
+      }
+
+      /// Where the run is, on the console only (ProgressLine).
+      void
+      progress(const std::string &text)
+      {
+        if (active)
+          progress_line.show(text);
       }
 
       void
@@ -53,6 +81,7 @@ namespace grainczm
     private:
       bool          active;
       bool          console;
+      ProgressLine  progress_line;
       std::ofstream file;
     };
   } // namespace Run

@@ -27,6 +27,8 @@ namespace grainczm
       unsigned int output_every;
       unsigned int checkpoint_every; ///< stages or steps; 0: never
       bool         resume;
+      std::string  progress;          ///< auto|terminal|lines|off
+      double       progress_interval; ///< [s] between plain lines
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -4,9 +4,12 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <grainczm/model/grain_model.h>
+#include <grainczm/solvers/progress_report.h>
 
+#include <array>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace grainczm
 {
@@ -77,9 +80,10 @@ namespace grainczm
                        const ExplicitParameters &parameters);
 
       /// Moves the platens by @p increment (at the platen velocity, then
-      /// cycles if staged).
+      /// cycles if staged), telling @p progress how far it has got.
       StageResult
-      run_stage(const double increment);
+      run_stage(const double          increment,
+                const ProgressReport &progress = ProgressReport());
 
       double
       time() const;
@@ -140,13 +144,18 @@ namespace grainczm
       /// entries' inverse mass (0 on prescribed ones).
       std::vector<double> free_mask, free_inverse_mass;
       /// Free DoFs over all processes.
-      double        n_free = 0;
-      double        dt, current_time = 0, platen = 0, damping_energy = 0;
-      double        last_ratio = 1., last_kinetic = 0.;
+      double n_free = 0;
+      double dt, current_time = 0, platen = 0, damping_energy = 0;
+      double last_ratio = 1., last_kinetic = 0.;
+      /// platen_force_difference() at the last cycle that checked it.
+      double        last_platen_difference    = 0.;
       double        initial_frequency_squared = 0.;
       double        added_mass_fraction       = 0.;
       unsigned long steps                     = 0;
       std::string   report, mass_report;
+      /// Velocity and displacement of each platen spring's DoF before the
+      /// step (scratch of step()).
+      std::vector<std::array<double, 2>> spring_start;
     };
   } // namespace Solvers
 } // namespace grainczm

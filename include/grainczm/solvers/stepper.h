@@ -4,6 +4,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <grainczm/model/grain_model.h>
+#include <grainczm/solvers/progress_report.h>
 
 #include <iosfwd>
 #include <memory>
@@ -98,6 +99,16 @@ namespace grainczm
       /// Lines for the log after it (timings). Collective.
       virtual std::string
       end_notes() = 0;
+
+      /// Where advance() reports how far a long step has got.
+      void
+      set_progress_report(const ProgressReport &report)
+      {
+        progress_report = report;
+      }
+
+    protected:
+      ProgressReport progress_report;
     };
 
     /// A solver that Run/Solver can name.
