@@ -238,11 +238,13 @@ set_tests_properties(cli.brazilian_same_peak PROPERTIES
   FIXTURES_REQUIRED "brazilian_implicit;brazilian_explicit")
 # The same disc ended by its splitting drop alone: the stage that splits it
 # stops the run, where the stress falls from the peak to below half of it.
+# Before, that stage is taken again in halves (Explicit/Peak refinements),
+# so the peak is at or above the unrefined stages' 36.49 MPa.
 add_test(NAME cli.brazilian_ends_at_split
   COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_brazilian_small_split.prm
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.brazilian_ends_at_split PROPERTIES
-  PASS_REGULAR_EXPRESSION "stage +56 [^\n]*\nStopped at the drop: the axial stress fell by 2[0-9.]+ MPa in this stage, more than 0.2 of the peak 36.4[0-9]* MPa")
+  PASS_REGULAR_EXPRESSION "stage taken again in halves[^\n]*\nstage +[0-9]+ [^\n]*\nStopped at the drop: the axial stress fell by 2[0-9.]+ MPa in this stage, more than 0.2 of the peak 3(6\\.[5-9]|7\\.)[0-9]* MPa")
 # The same disc under IMPL-EX damage integration: to 50 % post-peak under
 # displacement control, the explicit solver's peak within 3 %.
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/output/test_brazilian_impl_ex)

@@ -391,11 +391,10 @@ namespace grainczm
       } last;
       const unsigned int n_nominal     = run.loading().n_steps;
       const auto         show_progress = [&](const std::string &text) {
-        const double       now = timer.wall_time();
+        const double now = timer.wall_time();
+        // The state first: a terminal line is cut to the terminal's width.
         std::ostringstream line;
         line << name << " " << step + 1 << " of " << n_nominal;
-        if (!text.empty())
-          line << ", " << text;
         line.precision(4);
         if (step > 0)
           line << "; last " << last.stress * 1e-6 << " MPa, peak "
@@ -408,6 +407,8 @@ namespace grainczm
                     std::max(0., last.seconds_left - (now - last.wall)))
                << " left to the final platen displacement at this "
                           "session's rate";
+        if (!text.empty())
+          line << "; " << text;
         log.progress(line.str());
       };
       stepper->set_progress_report(

@@ -97,9 +97,11 @@ namespace grainczm
                         "stage or step, how far it has got, the stress, "
                         "the cracks and the time left), lines (the same as "
                         "plain lines, one every Progress interval), off; "
-                        "auto: terminal if standard output is one, lines "
-                        "otherwise. Tests of a suite run side by side "
-                        "show lines. May change on a resume.");
+                        "auto: terminal if standard output is one and the "
+                        "run was not started by mpirun (which gives its "
+                        "processes a pseudo-terminal whatever its own "
+                        "output is), lines otherwise. Tests of a suite run "
+                        "side by side show lines. May change on a resume.");
       prm.declare_entry("Progress interval (s)",
                         "10",
                         Patterns::Double(0),

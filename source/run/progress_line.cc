@@ -4,6 +4,7 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <ostream>
 
 namespace grainczm
@@ -27,7 +28,15 @@ namespace grainczm
     ProgressLine::mode_of(const std::string &name)
     {
       if (name == "auto")
-        return isatty(STDOUT_FILENO) ? Mode::terminal : Mode::lines;
+        {
+          // mpirun gives its processes a pseudo-terminal whatever its own
+          // output is (a file, a pipe): under a launcher, plain lines.
+          const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") ||
+                                std::getenv("PMI_RANK") ||
+                                std::getenv("PMIX_RANK");
+          return isatty(STDOUT_FILENO) && !launched ? Mode::terminal :
+                                                      Mode::lines;
+        }
       if (name == "terminal")
         return Mode::terminal;
       if (name == "lines")

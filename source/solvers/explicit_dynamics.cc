@@ -101,6 +101,21 @@ namespace grainczm
                         "while the specimen is still far from equilibrium "
                         "at its ends (large specimens, the disc); 0: not "
                         "checked [-].");
+      prm.declare_entry("Peak refinements",
+                        "3",
+                        Patterns::Integer(0, 10),
+                        "A stage that starts at the highest stress so far "
+                        "and ends more than Peak drop below it (the "
+                        "specimen failed within it) is undone and taken "
+                        "again as two half stages, at most this many "
+                        "halvings deep, so that the peak is found to "
+                        "1/2^n of a stage; 0: never [-].");
+      prm.declare_entry("Peak drop",
+                        "0.05",
+                        Patterns::Double(0, 1),
+                        "The fall of the axial stress within a stage, as "
+                        "a fraction of its starting stress, above which "
+                        "Peak refinements takes it again in halves [-].");
       prm.declare_entry("Maximum cycles per stage",
                         "20000",
                         Patterns::Integer(1),
@@ -130,6 +145,8 @@ namespace grainczm
       unbalanced_tolerance      = prm.get_double("Unbalanced force tolerance");
       max_cycles                = prm.get_integer("Maximum cycles per stage");
       platen_force_tolerance    = prm.get_double("Platen force tolerance");
+      peak_refinements          = prm.get_integer("Peak refinements");
+      peak_drop                 = prm.get_double("Peak drop");
       prm.leave_subsection();
       if (!(time_step_safety > 0))
         throw InputError("Explicit/Time step safety factor must be > 0 "
@@ -402,8 +419,9 @@ namespace grainczm
 
     template <int dim>
     StageResult
-    ExplicitDynamics<dim>::run_stage(const double          increment,
-                                     const ProgressReport &progress)
+    ExplicitDynamics<dim>::run_stage(const double                 increment,
+                                     const ProgressReport        &progress,
+                                     const std::function<bool()> &give_up)
     {
       StageResult result;
       // Whole steps at (about) the platen velocity; if Delta t changed on
@@ -446,6 +464,12 @@ namespace grainczm
                               std::abs(last_platen_difference) <
                                 parameters.platen_force_tolerance))
               break;
+            if (give_up && result.cycling_steps % report_every == 0 &&
+                give_up())
+              {
+                result.abandoned = true;
+                return result;
+              }
             if (result.cycling_steps % report_every == 0)
               progress([&]() {
                 std::ostringstream out;

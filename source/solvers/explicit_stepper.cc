@@ -1,7 +1,14 @@
+#include <grainczm/base/exceptions.h>
 #include <grainczm/solvers/explicit_dynamics.h>
 #include <grainczm/solvers/stepper.h>
 
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/deque.hpp>
+
 #include <cmath>
+#include <deque>
+#include <functional>
 #include <sstream>
 
 namespace grainczm
@@ -10,8 +17,14 @@ namespace grainczm
   {
     namespace
     {
-      /// The explicit solver's stages behind the Stepper interface: the
-      /// platens move by the nominal increment, then the model cycles.
+      /**
+       * The explicit solver's stages behind the Stepper interface: the
+       * platens move by the nominal increment, then the model cycles. A
+       * stage that starts at the peak so far and ends well below it (the
+       * specimen failed within it) is undone and taken again as two half
+       * stages, down to Explicit/Peak refinements halvings, so that the
+       * peak is found to a fraction of a stage.
+       */
       class ExplicitStepper : public Stepper
       {
       public:
@@ -22,6 +35,8 @@ namespace grainczm
             , solver(model, parameters)
             , loading(loading)
             , increment(loading.final_displacement / loading.n_steps)
+            , refinements(parameters.peak_refinements)
+            , peak_drop(parameters.peak_drop)
         {}
 
         std::string
@@ -53,17 +68,71 @@ namespace grainczm
         }
 
         bool
-        reached_end(const unsigned int steps_done) const override
+        reached_end(const unsigned int) const override
         {
-          return steps_done >= loading.n_steps;
+          // By the platen's position: refined stages are shorter.
+          return pending.empty() &&
+                 std::abs(solver.platen_displacement()) >=
+                   std::abs(loading.final_displacement) * (1 - 1e-9);
         }
 
         StepOutcome
         advance() override
         {
-          const StageResult result =
-            solver.run_stage(increment, progress_report);
-          StepOutcome outcome;
+          StepOutcome        outcome;
+          std::ostringstream notes;
+          StageResult        result;
+          while (true)
+            {
+              double stage = increment;
+              if (!pending.empty())
+                {
+                  stage = pending.front();
+                  pending.pop_front();
+                }
+              // Only a stage from the peak so far, not yet the shortest,
+              // may be taken again: its start is kept in memory.
+              const double start_stress = std::abs(stress());
+              const bool   can_halve =
+                refinements > 0 && start_stress > 0 &&
+                start_stress >= peak * (1 - 1e-12) &&
+                std::abs(stage) >
+                  std::abs(increment) / std::pow(2., refinements) * (1 + 1e-9);
+              std::stringstream start;
+              if (can_halve)
+                {
+                  model.write_state(start);
+                  solver.write_state(start);
+                }
+              const auto fell = [&]() {
+                return std::abs(stress()) < (1 - peak_drop) * start_stress;
+              };
+              // A stage that will be taken again is not cycled to its end.
+              result =
+                solver.run_stage(stage,
+                                 progress_report,
+                                 can_halve ? std::function<bool()>(fell) :
+                                             std::function<bool()>());
+              const double end = std::abs(stress());
+              if (!(can_halve && (result.abandoned || fell())))
+                {
+                  peak = std::max(peak, end);
+                  break;
+                }
+              // Undone: the state at the stage's start comes back, and its
+              // halves take its place.
+              undone_steps += result.moving_steps + result.cycling_steps;
+              notes << "stage taken again in halves: the axial stress fell "
+                       "from the peak "
+                    << start_stress * 1e-6 << " MPa to " << end * 1e-6
+                    << " MPa within it (more than Explicit/Peak drop = "
+                    << peak_drop << ")\n";
+              model.read_state(start, "the state at the stage's start");
+              solver.read_state(start, "the state at the stage's start");
+              pending.push_front(stage / 2);
+              pending.push_front(stage / 2);
+            }
+          outcome.notes               = notes.str();
           outcome.platen_displacement = solver.platen_displacement();
           const double external       = model.external_work();
           const double balance =
@@ -128,13 +197,27 @@ namespace grainczm
         write_state(std::ostream &out) const override
         {
           solver.write_state(out);
+          boost::archive::binary_oarchive archive(out);
+          archive << pending << peak << undone_steps;
         }
 
         void
         read_state(std::istream &in, const std::string &source) override
         {
           solver.read_state(in, source);
-          steps_at_start = solver.n_steps();
+          try
+            {
+              boost::archive::binary_iarchive archive(in);
+              archive >> pending >> peak >> undone_steps;
+            }
+          catch (const std::exception &error)
+            {
+              throw InputError("'" + source +
+                               "' is not a readable stage state (truncated "
+                               "or from another version: " +
+                               error.what() + ").");
+            }
+          steps_at_start = solver.n_steps() + undone_steps;
         }
 
         std::string
@@ -147,9 +230,13 @@ namespace grainczm
         end_summary(const double wall_time) const override
         {
           std::ostringstream report;
-          report << solver.n_steps() << " time steps, "
-                 << (solver.n_steps() - steps_at_start) * model.n_dofs() /
-                      wall_time
+          report << solver.n_steps() << " time steps";
+          if (undone_steps > 0)
+            report << " and " << undone_steps
+                   << " of stages taken again in halves";
+          report << ", "
+                 << (solver.n_steps() + undone_steps - steps_at_start) *
+                      model.n_dofs() / wall_time
                  << " DoF steps/s";
           return report.str();
         }
@@ -161,11 +248,25 @@ namespace grainczm
         }
 
       private:
+        /// The axial stress now (collective).
+        double
+        stress() const
+        {
+          return model.top_reaction() / model.width();
+        }
+
         Model::GrainModel<2> &model;
         ExplicitDynamics<2>   solver;
         Loading               loading;
         double                increment;
-        unsigned long         steps_at_start = 0;
+        unsigned int          refinements;
+        double                peak_drop;
+        /// The halves still to take, first the next one [m].
+        std::deque<double> pending;
+        /// The largest |axial stress| at a stage's end so far [Pa].
+        double        peak           = 0.;
+        unsigned long undone_steps   = 0;
+        unsigned long steps_at_start = 0;
       };
     } // namespace
 

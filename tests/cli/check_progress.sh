@@ -9,13 +9,13 @@ grainczm=$1 prm=$2
 fail() { echo "check_progress: $*"; exit 1; }
 out=output/test_progress
 lines=$("$grainczm" run "$prm/run_progress_lines.prm" 2>&1) || fail "the run failed: $lines"
-for expected in "stage 1 of 3, moving, 1 of " "stage 2 of 3, cycling, 256 of at most 3000" \
+for expected in "; moving, 1 of " "; cycling, 256 of at most 3000" "stage 2 of 3; last " \
   "; last " "points softening" "left to the final platen displacement at this session's rate"; do
   grep -qF -- "$expected" <<< "$lines" || fail "no '$expected' in: $lines"
 done
 grep -q "moving, \|cycling, " "$out/log.txt" && fail "progress lines in log.txt"
 terminal=$("$grainczm" run "$prm/run_progress_terminal.prm" 2>&1) || fail "the terminal run failed"
-grep -qF $'\r\033[Kstage 2 of 3, ' <<< "$terminal" || fail "no line rewritten in place"
+grep -qF $'\r\033[Kstage 2 of 3; ' <<< "$terminal" || fail "no line rewritten in place"
 # The step lines start on a clean line: the progress line is erased first.
 grep -qF $'\r\033[Kstage    1  displacement' <<< "$terminal" ||
   fail "a step line does not erase the progress line first"

@@ -25,8 +25,8 @@ namespace grainczm
       };
 
       /// @p mode as Run/Progress names it (auto|terminal|lines|off); auto
-      /// is terminal if standard output is one, lines otherwise. An
-      /// unknown name is an InputError.
+      /// is terminal if standard output is one and no MPI launcher started
+      /// the process, lines otherwise. An unknown name is an InputError.
       static Mode
       mode_of(const std::string &name);
 

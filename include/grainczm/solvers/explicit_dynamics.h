@@ -7,6 +7,7 @@
 #include <grainczm/solvers/progress_report.h>
 
 #include <array>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -44,6 +45,10 @@ namespace grainczm
       /// A stage ends only once the top and bottom platen forces differ by
       /// less than this fraction of their mean too (0: not checked) [-].
       double platen_force_tolerance = 0.01;
+      /// Halvings of a stage that falls from the peak [-]; 0: none.
+      unsigned int peak_refinements = 3;
+      /// The fall within such a stage, of its starting stress [-].
+      double peak_drop = 0.05;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -59,6 +64,8 @@ namespace grainczm
       double       unbalanced_ratio = 0.;
       /// (top - bottom) / their mean at the stage's end [-].
       double platen_force_difference = 0.;
+      /// give_up() said so: the stage did not finish.
+      bool abandoned = false;
     };
 
     /**
@@ -80,10 +87,13 @@ namespace grainczm
                        const ExplicitParameters &parameters);
 
       /// Moves the platens by @p increment (at the platen velocity, then
-      /// cycles if staged), telling @p progress how far it has got.
+      /// cycles if staged), telling @p progress how far it has got. While
+      /// cycling it asks @p give_up now and then (collectively) whether the
+      /// stage is not worth finishing; then it returns at once, abandoned.
       StageResult
-      run_stage(const double          increment,
-                const ProgressReport &progress = ProgressReport());
+      run_stage(const double                 increment,
+                const ProgressReport        &progress = ProgressReport(),
+                const std::function<bool()> &give_up  = {});
 
       double
       time() const;
