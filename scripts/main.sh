@@ -8,7 +8,7 @@
 #      (prm/lac_du_bonnet_recalibrated.prm, doc/validation.md): report in
 #      output/suite_recalibrated/report.md.
 # Full resolution: set Resolution = full in the suite file (the disc about
-# 4 min, the UCS about 45 min on 2 cores: doc/performance.md).
+# 4 min, the UCS under 45 min on 2 cores: doc/performance.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install.sh
