@@ -228,7 +228,12 @@ namespace grainczm
         << "\nend\n\nsubsection Model\n  set Platen condition       = contact\n"
         << "  set Confining stress (MPa) = " << test.confining_stress / MPa
         << "\nend\n\nsubsection Explicit\n  set Platen velocity (m/s) = "
-        << (disc ? 0.01 : 0.02) << "\nend\n\n"
+        << (disc ? 0.01 : 0.02)
+        << "\n"
+        // A disc splits within one stage: its peak is found to an eighth of
+        // a stage. (Compression tests soften over stages, and their crack
+        // bursts that reload would be hunted as peaks.)
+        << "  set Peak refinements      = " << (disc ? 3 : 0) << "\nend\n\n"
         << "subsection Path following\n"
         << (suite.impl_ex ? "  set Constraint         = displacement\n"
                             "  set Damage integration = impl-ex\n" :

@@ -102,14 +102,17 @@ namespace grainczm
                         "at its ends (large specimens, the disc); 0: not "
                         "checked [-].");
       prm.declare_entry("Peak refinements",
-                        "3",
+                        "0",
                         Patterns::Integer(0, 10),
                         "A stage that starts at the highest stress so far "
                         "and ends more than Peak drop below it (the "
                         "specimen failed within it) is undone and taken "
                         "again as two half stages, at most this many "
                         "halvings deep, so that the peak is found to "
-                        "1/2^n of a stage; 0: never [-].");
+                        "1/2^n of a stage; 0: never. The suite sets 3 for "
+                        "the Brazilian test, which splits within a stage; a "
+                        "compression test's crack bursts, after which it "
+                        "takes load again, would be hunted as peaks [-].");
       prm.declare_entry("Peak drop",
                         "0.05",
                         Patterns::Double(0, 1),

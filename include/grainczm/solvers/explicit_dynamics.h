@@ -46,7 +46,7 @@ namespace grainczm
       /// less than this fraction of their mean too (0: not checked) [-].
       double platen_force_tolerance = 0.01;
       /// Halvings of a stage that falls from the peak [-]; 0: none.
-      unsigned int peak_refinements = 3;
+      unsigned int peak_refinements = 0;
       /// The fall within such a stage, of its starting stress [-].
       double peak_drop = 0.05;
 
