@@ -35,6 +35,29 @@ namespace
               << solver.damping_work() << " J/m" << std::endl;
     return std::abs(external - stored) / external;
   }
+  // A 6 x 12 mm gmsh mesh of Voronoi grains (quadrilaterals, 3 across a
+  // grain), written to @p name in the test directory; returns its path.
+  std::string
+  voronoi_mesh(const Materials::MaterialLibrary &materials,
+               const std::string                &name)
+  {
+    Geometry::Specimen rectangle;
+    rectangle.shape  = Geometry::Specimen::Shape::rectangle;
+    rectangle.width  = 6e-3;
+    rectangle.height = 12e-3;
+    Geometry::TessellationParameters grains{
+      Geometry::TessellationParameters::Kind::voronoi, 1, 1., 0.1, 0.2};
+    const Geometry::GrainStructure structure(rectangle, grains, materials);
+    const std::string              path = ::testing::TempDir() + name;
+    std::ofstream                  out(path);
+    Mesh::mesh_grain_structure(
+      structure,
+      Mesh::MeshParameters{Mesh::MeshParameters::ElementType::quadrilateral,
+                           3.,
+                           0.})
+      .write_msh(out, materials);
+    return path;
+  }
 } // namespace
 
 TEST(Explicit, StiffInterfacesGivePlaneStrainModulus)
@@ -126,25 +149,9 @@ TEST(Explicit, NodalMassScalingLiftsTheStepOfThePoorElements)
   // that alone set the stable step. The scaling makes their nodes heavier so
   // that Delta t follows the rest of the mesh, at a small fraction of the
   // mass, and the stress after a stage to equilibrium stays the same.
-  const auto         materials = rock(2.3e5);
-  Geometry::Specimen rectangle;
-  rectangle.shape  = Geometry::Specimen::Shape::rectangle;
-  rectangle.width  = 6e-3;
-  rectangle.height = 12e-3;
-  Geometry::TessellationParameters grains{
-    Geometry::TessellationParameters::Kind::voronoi, 1, 1., 0.1, 0.2};
-  const Geometry::GrainStructure structure(rectangle, grains, materials);
-  const std::string              path = ::testing::TempDir() + "nodal.msh";
-  {
-    std::ofstream out(path);
-    Mesh::mesh_grain_structure(
-      structure,
-      Mesh::MeshParameters{Mesh::MeshParameters::ElementType::quadrilateral,
-                           3.,
-                           0.})
-      .write_msh(out, materials);
-  }
-  const auto run = [&](const double nodal_mass_scaling) {
+  const auto        materials = rock(2.3e5);
+  const std::string path      = voronoi_mesh(materials, "nodal.msh");
+  const auto        run       = [&](const double nodal_mass_scaling) {
     dealii::Triangulation<2> triangulation;
     const auto data = Mesh::read_grain_mesh(path, materials, triangulation);
     Model::ModelParameters parameters{
@@ -182,26 +189,10 @@ TEST(Explicit, PlatenSpringsTakenImplicitlyLeaveTheStepAndTheEquilibrium)
   // explicitly, it would shorten it), and the stage still ends in the
   // static equilibrium of the same penalty model, Newton's, with the energy
   // balanced: the implicit springs' loss is booked as damping.
-  const auto         materials = rock(2.3e5);
-  Geometry::Specimen rectangle;
-  rectangle.shape  = Geometry::Specimen::Shape::rectangle;
-  rectangle.width  = 6e-3;
-  rectangle.height = 12e-3;
-  Geometry::TessellationParameters grains{
-    Geometry::TessellationParameters::Kind::voronoi, 1, 1., 0.1, 0.2};
-  const Geometry::GrainStructure structure(rectangle, grains, materials);
-  const std::string              path = ::testing::TempDir() + "springs.msh";
-  {
-    std::ofstream out(path);
-    Mesh::mesh_grain_structure(
-      structure,
-      Mesh::MeshParameters{Mesh::MeshParameters::ElementType::quadrilateral,
-                           3.,
-                           0.})
-      .write_msh(out, materials);
-  }
-  const double strain = 1e-5;
-  const auto   run    = [&](const double contact_factor) {
+  const auto        materials = rock(2.3e5);
+  const std::string path      = voronoi_mesh(materials, "springs.msh");
+  const double      strain    = 1e-5;
+  const auto        run       = [&](const double contact_factor) {
     Model::ModelParameters contact{
       false, Model::ModelParameters::PlatenCondition::contact};
     contact.contact_stiffness_factor = contact_factor;
