@@ -4,7 +4,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-foreach(name test_cohesive_law test_materials test_grain_mesh test_model test_explicit test_path_following test_lab test_output)
+foreach(name test_cohesive_law test_materials test_grain_mesh test_model test_explicit test_path_following test_lab test_output test_study)
   add_executable(${name} ${name}.cc gtest_mpi_main.cc)
   target_link_libraries(${name} grainczm_lib GTest::gtest ${GMSH_LIBRARY})
   target_include_directories(${name} PRIVATE ${GMSH_INCLUDE_DIR})
@@ -359,3 +359,34 @@ add_test(NAME cli.resume_implicit_same_steps
 set_tests_properties(cli.resume_implicit_same_steps PROPERTIES
   PASS_REGULAR_EXPRESSION "resumed implicit run identical to the straight one: 111 lines"
   RESOURCE_LOCK output/test_resume_implicit)
+
+# Issue 23: `grainczm study`. A tiny study (two mesh levels x two damping
+# coefficients) side by side on two processes, its table, mesh sequence and
+# plot; a resume that reads finished cases back; bad study files named.
+add_test(NAME cli.study_tiny
+  COMMAND mpirun --oversubscribe -np 2 $<TARGET_FILE:grainczm> study ${CMAKE_SOURCE_DIR}/tests/cli/study_tiny.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.study_tiny PROPERTIES FIXTURES_SETUP study_tiny PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  PASS_REGULAR_EXPRESSION "Study: .*output/test_study_tiny/study.md")
+add_test(NAME cli.study_tiny_results
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_study.sh output/test_study_tiny
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.study_tiny_results PROPERTIES FIXTURES_REQUIRED study_tiny
+  RESOURCE_LOCK output/test_study_tiny)
+add_test(NAME cli.study_resume
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_study_resume.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli output/test_study_tiny
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.study_resume PROPERTIES FIXTURES_REQUIRED study_tiny
+  RESOURCE_LOCK output/test_study_tiny PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  PASS_REGULAR_EXPRESSION "resumed study: 3 cases read back, 1 run anew, the same results")
+grainczm_expect_error(study_set_by_suite "the suite sets this entry for each of its tests \\(test brazilian runs with 0.01\\)"
+  study ${CMAKE_SOURCE_DIR}/tests/cli/study_set_by_suite.prm)
+grainczm_expect_error(study_unknown_entry "Study/Entry 'Mesh/Elements acros a grain' is not an entry of a suite file"
+  study ${CMAKE_SOURCE_DIR}/tests/cli/study_unknown_entry.prm)
+grainczm_expect_error(study_bad_value "the value 'hexagon' is not allowed"
+  study ${CMAKE_SOURCE_DIR}/tests/cli/study_bad_value.prm)
+grainczm_expect_error(study_empty_values "Study/Values is empty"
+  study ${CMAKE_SOURCE_DIR}/tests/cli/study_empty_values.prm)

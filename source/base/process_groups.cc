@@ -6,6 +6,7 @@ namespace grainczm
   ProcessGroups::ProcessGroups(const unsigned int group_size,
                                const MPI_Comm     whole,
                                const std::string &parameter)
+      : whole_communicator(whole)
   {
     const unsigned int n    = dealii::Utilities::MPI::n_mpi_processes(whole);
     const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(whole);
@@ -60,6 +61,12 @@ namespace grainczm
     return n_groups > 1;
   }
 
+  MPI_Comm
+  ProcessGroups::whole() const
+  {
+    return whole_communicator;
+  }
+
   std::string
   ProcessGroups::description() const
   {
@@ -70,4 +77,5 @@ namespace grainczm
              " on processes " + std::to_string(first_rank) + "-" +
                std::to_string(last_rank);
   }
+
 } // namespace grainczm

@@ -42,7 +42,13 @@ namespace grainczm
          "run the seed's test programme (UCS, biaxial, Brazilian) and write "
          "a report against Table 4 (report.md, CSV, JSON, plots)",
          &declare_suite_defaults,
-         &run_suite}};
+         &run_suite},
+        {"study",
+         "run a run or suite file over the values of one or two entries "
+         "(sizes, mesh resolution, realizations, any law or solver entry), "
+         "side by side; one results table, mesh-sequence orders, plots",
+         &declare_study_defaults,
+         &run_study}};
       return commands;
     }
 

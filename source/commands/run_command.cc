@@ -68,6 +68,16 @@ namespace grainczm
       declare_run_sections(prm);
     }
 
+    std::string
+    describe(const RunProgress &progress)
+    {
+      return progress.state == RunProgress::State::finished ?
+               "done before, its results are read back" :
+             progress.state == RunProgress::State::stopped ?
+               "stopped before, resumed from its checkpoint" :
+               "run anew (" + progress.note + ")";
+    }
+
     RunProgress
     run_progress(const ParameterFile &file)
     {

@@ -8,7 +8,7 @@
 #include <grainczm/commands/commands.h>
 #include <grainczm/lab/suite.h>
 #include <grainczm/materials/material_library.h>
-#include <grainczm/run/interruption.h>
+#include <grainczm/run/side_by_side.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -31,6 +31,15 @@ namespace grainczm
     void
     run_suite(const ParameterFile &file)
     {
+      run_suite(file, MPI_COMM_WORLD, true, "");
+    }
+
+    void
+    run_suite(const ParameterFile &file,
+              const MPI_Comm       communicator,
+              const bool           console,
+              const std::string   &label)
+    {
       dealii::ParameterHandler prm;
       Materials::MaterialLibrary::declare_parameters(prm, file);
       declare_run_defaults(prm);
@@ -41,7 +50,7 @@ namespace grainczm
       const unsigned int first_seed = prm.get_integer("Random seed");
       prm.leave_subsection();
 
-      const MPI_Comm              world = MPI_COMM_WORLD;
+      const MPI_Comm              world = communicator;
       const bool                  root  = is_root(world);
       const std::filesystem::path report(suite.report_directory);
       const ProcessGroups         groups(suite.processes_per_test,
@@ -87,100 +96,56 @@ namespace grainczm
       };
 
       std::vector<Lab::TestResult> results;
-      // A test's error, kept while the other groups finish theirs: a group
-      // that threw on its own would leave the others waiting for it.
-      std::string error;
-      // Likewise a signal's stop: every group finishes its step, then all
-      // stop together.
-      int               interruption = 0;
-      const std::string how_to_resume =
+      const auto                   run_test = [&](const unsigned int i) {
+        const auto       &test = tests[i];
+        const std::string name = "test " + std::to_string(i + 1) + " of " +
+                                 std::to_string(tests.size()) + " (" +
+                                 test.name + ")";
+        if (groups.leads())
+          say("\n=== " + (label.empty() ? "" : label + ", ") + name +
+              groups.description() + " (" + run_file(test) + ")");
+        const RunProgress progress =
+          suite.resume ?
+                              run_progress(ParameterFile(run_file(test)), groups.group()) :
+                              RunProgress();
+        if (groups.leads() && suite.resume)
+          say("=== " + test.name + ": " + describe(progress));
+        if (progress.state != RunProgress::State::finished)
+          run_run(ParameterFile(run_file(test)),
+                  progress.state == RunProgress::State::stopped,
+                  groups.group(),
+                  !groups.side_by_side() && console,
+                  (label.empty() ? "" : label + ", ") + name);
+        if (groups.leads())
+          {
+            const auto         r = measure_test(test);
+            std::ostringstream line;
+            line << "=== " << test.name << ": "
+                 << (r.peak_found ? "peak " : "no peak; largest ")
+                 << r.largest_stress * 1e-6 << " MPa";
+            say(line.str());
+            if (!groups.side_by_side())
+              {
+                results.push_back(r);
+                // A long suite never loses what it measured.
+                std::ofstream csv(report / "results.csv");
+                Lab::write_results_csv(csv, results);
+              }
+          }
+      };
+      Run::run_side_by_side(
+        groups,
+        tests.size(),
+        run_test,
+        [&](const unsigned int i) { return "test " + tests[i].name; },
         " The suite: Suite/Resume = true in its file goes on, reading back "
-        "the tests that are done.";
-      for (unsigned int i = 0; i < tests.size(); ++i)
+        "the tests that are done.");
+      if (groups.side_by_side() && root)
         {
-          if (!groups.runs(i) || !error.empty() || interruption != 0)
-            continue;
-          const auto &test = tests[i];
-          try
-            {
-              if (groups.leads())
-                say("\n=== test " + std::to_string(i + 1) + " of " +
-                    std::to_string(tests.size()) + ": " + test.name +
-                    groups.description() + " (" + run_file(test) + ")");
-              const RunProgress progress =
-                suite.resume ?
-                  run_progress(ParameterFile(run_file(test)), groups.group()) :
-                  RunProgress();
-              if (groups.leads() && suite.resume)
-                say("=== " + test.name + ": " +
-                    (progress.state == RunProgress::State::finished ?
-                       "done before, its results are read back" :
-                     progress.state == RunProgress::State::stopped ?
-                       "stopped before, resumed from its checkpoint" :
-                       "run anew (" + progress.note + ")"));
-              if (progress.state != RunProgress::State::finished)
-                run_run(ParameterFile(run_file(test)),
-                        progress.state == RunProgress::State::stopped,
-                        groups.group(),
-                        !groups.side_by_side(),
-                        "test " + std::to_string(i + 1) + " of " +
-                          std::to_string(tests.size()) + " (" + test.name +
-                          ")");
-              if (groups.leads())
-                {
-                  const auto         r = measure_test(test);
-                  std::ostringstream line;
-                  line << "=== " << test.name << ": "
-                       << (r.peak_found ? "peak " : "no peak; largest ")
-                       << r.largest_stress * 1e-6 << " MPa";
-                  say(line.str());
-                  if (!groups.side_by_side())
-                    {
-                      results.push_back(r);
-                      // A long suite never loses what it measured.
-                      std::ofstream csv(report / "results.csv");
-                      Lab::write_results_csv(csv, results);
-                    }
-                }
-            }
-          catch (const Interrupted &e)
-            {
-              if (!groups.side_by_side())
-                throw Interrupted(e.signal, e.what() + how_to_resume);
-              interruption = e.signal;
-            }
-          catch (const InputError &e)
-            {
-              if (!groups.side_by_side())
-                throw;
-              error = "test " + test.name + ": " + e.what();
-            }
-          catch (const std::exception &e)
-            {
-              if (!groups.side_by_side())
-                throw;
-              error = "internal error in test " + test.name + ": " + e.what();
-            }
-        }
-      if (groups.side_by_side())
-        {
-          if (const int signal =
-                dealii::Utilities::MPI::max(interruption, world))
-            throw Interrupted(signal,
-                              "interrupted by " + Run::signal_name(signal) +
-                                "; each test stopped has its checkpoint." +
-                                how_to_resume);
-          for (const auto &message :
-               dealii::Utilities::MPI::all_gather(world, error))
-            if (!message.empty())
-              throw InputError(message);
-          if (root)
-            {
-              for (const auto &test : tests)
-                results.push_back(measure_test(test));
-              std::ofstream csv(report / "results.csv");
-              Lab::write_results_csv(csv, results);
-            }
+          for (const auto &test : tests)
+            results.push_back(measure_test(test));
+          std::ofstream csv(report / "results.csv");
+          Lab::write_results_csv(csv, results);
         }
       if (!root)
         return;
@@ -205,6 +170,8 @@ namespace grainczm
                      "python3-matplotlib installed?); report.md, results.csv "
                      "and results.json are complete.\n";
       std::cout << "\nReport: " << (report / "report.md").string() << "\n";
+      if (!label.empty())
+        return;
       std::ifstream md(report / "report.md");
       std::string   line;
       // The Table 4 comparison on the console too.

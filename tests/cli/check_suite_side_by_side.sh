@@ -13,7 +13,7 @@ output=$(OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
   mpirun --oversubscribe -np 2 "$grainczm" suite "$prm/suite_tiny_side_by_side.prm" 2>&1) ||
   fail "the suite failed: $output"
 # Each group shows its test's progress as plain lines that name the test.
-for expected in "ucs on process 0" "biaxial_10MPa on process 1" "brazilian on process 0" \
+for expected in "(ucs) on process 0" "(biaxial_10MPa) on process 1" "(brazilian) on process 0" \
   "test 1 of 3 (ucs): stage 1 of" "test 2 of 3 (biaxial_10MPa): stage 1 of"; do
   grep -qF "$expected" <<< "$output" || fail "no '$expected' in: $output"
 done

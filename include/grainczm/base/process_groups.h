@@ -45,13 +45,18 @@ namespace grainczm
     /// " on process 3" / " on processes 2-3" when side by side, else "".
     std::string
     description() const;
+    /// The communicator the groups were split from.
+    MPI_Comm
+    whole() const;
 
   private:
+    MPI_Comm     whole_communicator;
     unsigned int n_groups;
     unsigned int group_index;
     unsigned int first_rank, last_rank;
     MPI_Comm     communicator;
   };
+
 } // namespace grainczm
 
 #endif

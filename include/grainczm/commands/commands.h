@@ -86,6 +86,11 @@ namespace grainczm
       } state = State::none;
       std::string note; ///< why none
     };
+    /// What a resumed suite or study says of a run it finds: "done
+    /// before, its results are read back", "stopped before, resumed from
+    /// its checkpoint" or "run anew (why)".
+    std::string
+    describe(const RunProgress &progress);
     /// Collective. Reads the checkpoint's record only; a checkpoint of
     /// other parameters or one that cannot be read counts as none.
     RunProgress
@@ -99,6 +104,23 @@ namespace grainczm
     declare_suite_defaults(dealii::ParameterHandler &prm);
     void
     run_suite(const ParameterFile &file);
+    /// The same on the processes of @p communicator only (a study runs
+    /// its cases side by side); @p console: echo the tests' logs (when
+    /// they do not run side by side); @p label (the study's case) starts
+    /// each test's line and progress line, and a labelled suite leaves the
+    /// Table 4 comparison to its report, off the console.
+    void
+    run_suite(const ParameterFile &file,
+              const MPI_Comm       communicator,
+              const bool           console,
+              const std::string   &label);
+
+    /// `study`: a run or suite varied over entries, the results of every
+    /// case in one table, mesh sequences, plots (doc/study.md).
+    void
+    declare_study_defaults(dealii::ParameterHandler &prm);
+    void
+    run_study(const ParameterFile &file);
 
     void
     declare_law_defaults(dealii::ParameterHandler &prm);
