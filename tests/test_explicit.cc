@@ -272,3 +272,36 @@ TEST(Explicit, BadParametersAreNamed)
         << error.what();
     }
 }
+
+// The stable step with Cundall's local damping: a DoF that decelerates
+// feels its force plus alpha |f|, i.e. 1 + alpha times its stiffness, so
+// central differences on m a = -k x - alpha |k x| sign(v) are stable below
+// 2 / (omega sqrt(1 + alpha)), not 2 / omega. The oscillator, stepped as
+// ExplicitDynamics steps a DoF, decays just below that step and blows up
+// just above it (and at 0.8 of the undamped limit, the old rule).
+TEST(Explicit, LocalDampingShortensTheStableStep)
+{
+  const double alpha = 0.8, k = 3.0e9, m = 2.0e-3;
+  const double limit =
+    Solvers::ExplicitDynamics<2>::stable_step(k / m, true, alpha);
+  EXPECT_NEAR(limit, 2 / std::sqrt(k / m) / std::sqrt(1.8), 1e-15);
+  EXPECT_EQ(Solvers::ExplicitDynamics<2>::stable_step(k / m, false, alpha),
+            2 / std::sqrt(k / m));
+  const auto amplitude_after = [&](const double dt) {
+    double x = 1e-6, v = 0;
+    for (unsigned int n = 0; n < 4000; ++n)
+      {
+        const double f = -k * x;
+        const double d = v > 0 ? -alpha * std::abs(f) :
+                         v < 0 ? alpha * std::abs(f) :
+                                 0.;
+        v += dt * (f + d) / m;
+        x += dt * v;
+      }
+    return std::abs(x);
+  };
+  EXPECT_LT(amplitude_after(0.98 * limit), 1e-12);
+  // Grown from 1e-6 m beyond 1 m, or overflowed (inf, nan).
+  EXPECT_FALSE(amplitude_after(1.02 * limit) < 1.);
+  EXPECT_FALSE(amplitude_after(0.8 * 2 / std::sqrt(k / m)) < 1.);
+}

@@ -254,17 +254,36 @@ namespace grainczm
     }
 
     template <int dim>
+    double
+    ExplicitDynamics<dim>::stable_step(const double omega_max_squared,
+                                       const bool   local_damping,
+                                       const double alpha)
+    {
+      // Local damping adds alpha |f| to a force that decelerates a DoF, so
+      // in that half of an oscillation the DoF feels 1 + alpha times its
+      // stiffness (doc/explicit.md).
+      return 2. / std::sqrt(omega_max_squared) /
+             (local_damping ? std::sqrt(1. + alpha) : 1.);
+    }
+
+    template <int dim>
     void
     ExplicitDynamics<dim>::update_time_step()
     {
       model.assemble(u, true);
       const auto [full, grains] = model.max_frequency_squared(mass);
-      const double       stable = 2. / std::sqrt(full);
+      const bool local =
+        parameters.damping == ExplicitParameters::Damping::local;
+      const double stable = stable_step(full, local, parameters.local_damping);
       std::ostringstream out;
-      out << mass_report << "stable limit 2/omega_max = " << stable
+      out << mass_report << "stable limit 2/omega_max"
+          << (local ? "/sqrt(1 + alpha)" : "") << " = " << stable
           << " s (omega_max from "
-          << "the Gershgorin bound of M^-1 K); the grains alone would allow "
-          << 2. / std::sqrt(grains) << " s, so the limit comes from "
+          << "the Gershgorin bound of M^-1 K"
+          << (local ? ", alpha the local damping" : "")
+          << "); the grains alone would allow "
+          << stable_step(grains, local, parameters.local_damping)
+          << " s, so the limit comes from "
           << (full > 1.01 * grains ? "the interface springs" :
                                      "the grain elements");
       if (parameters.prescribed_time_step > 0)

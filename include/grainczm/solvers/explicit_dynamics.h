@@ -86,6 +86,15 @@ namespace grainczm
       ExplicitDynamics(Model::GrainModel<dim>   &model,
                        const ExplicitParameters &parameters);
 
+      /// The largest stable step of central differences for the highest
+      /// frequency squared @p omega_max_squared: 2 / omega_max, and with
+      /// local damping of coefficient @p alpha 2 / (omega_max sqrt(1 +
+      /// alpha)), since the damping stiffens every deceleration by 1 + alpha.
+      static double
+      stable_step(const double omega_max_squared,
+                  const bool   local_damping,
+                  const double alpha);
+
       /// Moves the platens by @p increment (at the platen velocity, then
       /// cycles if staged), telling @p progress how far it has got. While
       /// cycling it asks @p give_up now and then (collectively) whether the

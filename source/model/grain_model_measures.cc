@@ -1,0 +1,314 @@
+// GrainModel's measured quantities, for the lab tests and the output:
+// platen reactions, specimen size and strains, energies, stresses, crack
+// counts and lengths.
+#include <deal.II/base/array_view.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <grainczm/base/exceptions.h>
+#include <grainczm/materials/material_library.h>
+#include <grainczm/model/grain_model.h>
+
+#include <Epetra_CrsMatrix.h>
+#include <Epetra_Map.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace grainczm
+{
+  namespace Model
+  {
+    using namespace dealii;
+
+    template <int dim>
+    double
+    GrainModel<dim>::top_reaction() const
+    {
+      double local = 0;
+      if (parameters.platen_condition ==
+          ModelParameters::PlatenCondition::contact)
+        {
+          for (const auto &node : contact_nodes)
+            if (node.owned && node.top)
+              local += node.normal_force;
+          return sum(local);
+        }
+      // Compressing, the internal force on the top nodes points down.
+      for (const auto dof : top_y_dofs)
+        if (owned_dofs.is_element(dof))
+          local -= internal_force[dof];
+      return sum(local);
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::bottom_reaction() const
+    {
+      double local = 0;
+      if (parameters.platen_condition ==
+          ModelParameters::PlatenCondition::contact)
+        {
+          for (const auto &node : contact_nodes)
+            if (node.owned && !node.top)
+              local += node.normal_force;
+          return sum(local);
+        }
+      for (const auto dof : bottom_y_dofs)
+        if (owned_dofs.is_element(dof))
+          local += internal_force[dof];
+      return sum(local);
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::width() const
+    {
+      return specimen_width;
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::height() const
+    {
+      return specimen_height;
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::lateral_strain(const VectorType &u) const
+    {
+      if (left_x_dofs.empty() || right_x_dofs.empty())
+        return 0.;
+      double left = 0, right = 0;
+      for (const auto dof : left_x_dofs)
+        if (owned_dofs.is_element(dof))
+          left += u[dof];
+      for (const auto dof : right_x_dofs)
+        if (owned_dofs.is_element(dof))
+          right += u[dof];
+      return (sum(right) / right_x_dofs.size() -
+              sum(left) / left_x_dofs.size()) /
+             specimen_width;
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::grain_energy(const VectorType &u) const
+    {
+      return 0.5 * grain_stiffness.matrix_norm_square(u);
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::interface_work() const
+    {
+      return sum(committed_interface_work);
+    }
+
+    template <int dim>
+    SymmetricTensor<2, dim>
+    GrainModel<dim>::stress_at(const VectorType &u, const Point<dim> &p) const
+    {
+      const VectorType &v = ghosted(u);
+      const auto        found =
+        GridTools::find_active_cell_around_point(*mapping, dof_handler, p);
+      // The cell's owner evaluates, the others add zero.
+      SymmetricTensor<2, dim> stress;
+      if (found.first->is_locally_owned())
+        {
+          const Quadrature<dim> quadrature(found.second);
+          FEValues<dim> fe_values(*mapping, *fe, quadrature, update_gradients);
+          fe_values.reinit(found.first);
+          std::vector<SymmetricTensor<2, dim>> strain(1);
+          fe_values[FEValuesExtractors::Vector(0)]
+            .get_function_symmetric_gradients(v, strain);
+          const auto [lambda, mu] = lame_parameters(found.first->material_id());
+          stress = lambda * trace(strain[0]) * unit_symmetric_tensor<dim>() +
+                   2 * mu * strain[0];
+        }
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = i; j < dim; ++j)
+          stress[i][j] = sum(stress[i][j]);
+      return stress;
+    }
+
+    template <int dim>
+    std::pair<double, double>
+    GrainModel<dim>::gauge_strains(const VectorType &u) const
+    {
+      const double x_c         = 0.5 * (left_x + right_x),
+                   y_c         = 0.5 * (bottom_y + top_y);
+      const double half_width  = 0.25 * specimen_width,
+                   half_height = 0.25 * specimen_height;
+      if (gauges.empty())
+        for (const Point<dim> &p : {Point<dim>(x_c, y_c - half_height),
+                                    Point<dim>(x_c, y_c + half_height),
+                                    Point<dim>(x_c - half_width, y_c),
+                                    Point<dim>(x_c + half_width, y_c)})
+          {
+            const auto found =
+              GridTools::find_active_cell_around_point(*mapping,
+                                                       dof_handler,
+                                                       p);
+            gauges.emplace_back(found.first, found.second);
+          }
+      const VectorType     &v = ghosted(u);
+      std::array<double, 4> value{};
+      for (unsigned int g = 0; g < 4; ++g)
+        if (gauges[g].first->is_locally_owned())
+          {
+            // The owner evaluates, the others add zero.
+            const Quadrature<dim> quadrature(gauges[g].second);
+            FEValues<dim> fe_values(*mapping, *fe, quadrature, update_values);
+            fe_values.reinit(gauges[g].first);
+            std::vector<Tensor<1, dim>> displacement(1);
+            fe_values[FEValuesExtractors::Vector(0)].get_function_values(
+              v, displacement);
+            value[g] = displacement[0][g < 2 ? 1 : 0];
+          }
+      for (auto &x : value)
+        x = sum(x);
+      return {-(value[1] - value[0]) / (2 * half_height),
+              (value[3] - value[2]) / (2 * half_width)};
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::cell_stresses(const VectorType &u,
+                                   Vector<double>   &xx,
+                                   Vector<double>   &yy,
+                                   Vector<double>   &xy) const
+    {
+      const VectorType &v = ghosted(u);
+      xx.reinit(triangulation.n_active_cells());
+      yy.reinit(triangulation.n_active_cells());
+      xy.reinit(triangulation.n_active_cells());
+      const Quadrature<dim>               &quadrature = *cell_quadrature;
+      FEValues<dim>                        fe_values(*mapping,
+                              *fe,
+                              quadrature,
+                              update_gradients | update_JxW_values);
+      std::vector<SymmetricTensor<2, dim>> strain(quadrature.size());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values[FEValuesExtractors::Vector(0)]
+              .get_function_symmetric_gradients(v, strain);
+            const auto [lambda, mu] = lame_parameters(cell->material_id());
+            SymmetricTensor<2, dim> mean;
+            double                  area = 0;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              {
+                mean +=
+                  (lambda * trace(strain[q]) * unit_symmetric_tensor<dim>() +
+                   2 * mu * strain[q]) *
+                  fe_values.JxW(q);
+                area += fe_values.JxW(q);
+              }
+            mean /= area;
+            const auto c = cell->active_cell_index();
+            xx[c]        = mean[0][0];
+            yy[c]        = mean[1][1];
+            xy[c]        = mean[0][1];
+          }
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::top_contact_width() const
+    {
+      // The tributary lengths of the nodes the platen presses on: for a
+      // contact narrower than an element, the one node's share.
+      double width = 0;
+      for (const auto &node : contact_nodes)
+        if (node.owned && node.top && node.normal_force > 0)
+          width += node.weight;
+      return sum(width);
+    }
+
+    template <int dim>
+    std::array<unsigned int, CohesiveLaw::n_crack_states>
+    GrainModel<dim>::crack_state_counts() const
+    {
+      std::array<unsigned int, CohesiveLaw::n_crack_states> counts{};
+      for (const auto &point : points)
+        if (point.owned)
+          ++counts[static_cast<unsigned int>(point.committed.crack_state())];
+      for (auto &count : counts)
+        count = Utilities::MPI::sum(count, communicator);
+      return counts;
+    }
+
+    template <int dim>
+    std::array<double, 3>
+    GrainModel<dim>::crack_length_by_mode() const
+    {
+      // Crack states come in threes (tensile, shear, mixed), softening
+      // then broken.
+      std::array<double, 3> length{};
+      for (const auto &point : points)
+        if (point.owned)
+          {
+            const auto state =
+              static_cast<unsigned int>(point.committed.crack_state());
+            if (state > 0)
+              length[(state - 1) % 3] += point.weight;
+          }
+      for (auto &l : length)
+        l = sum(l);
+      return length;
+    }
+
+    template <int dim>
+    std::vector<unsigned int>
+    GrainModel<dim>::cracked_points_by_type() const
+    {
+      std::vector<unsigned int> counts(laws.size(), 0);
+      for (const auto &point : points)
+        if (point.owned && point.committed.max_damage > 0)
+          ++counts[point.law];
+      for (auto &count : counts)
+        count = Utilities::MPI::sum(count, communicator);
+      return counts;
+    }
+
+    // The members defined here only (the class is instantiated in
+    // grain_model.cc).
+    template double
+    GrainModel<2>::top_reaction() const;
+    template double
+    GrainModel<2>::bottom_reaction() const;
+    template double
+    GrainModel<2>::width() const;
+    template double
+    GrainModel<2>::height() const;
+    template double
+    GrainModel<2>::lateral_strain(const VectorType &u) const;
+    template double
+    GrainModel<2>::grain_energy(const VectorType &u) const;
+    template double
+    GrainModel<2>::interface_work() const;
+    template SymmetricTensor<2, 2>
+    GrainModel<2>::stress_at(const VectorType &u, const Point<2> &p) const;
+    template std::pair<double, double>
+    GrainModel<2>::gauge_strains(const VectorType &u) const;
+    template void
+    GrainModel<2>::cell_stresses(const VectorType &u,
+                                 Vector<double>   &xx,
+                                 Vector<double>   &yy,
+                                 Vector<double>   &xy) const;
+    template double
+    GrainModel<2>::top_contact_width() const;
+    template std::array<unsigned int, CohesiveLaw::n_crack_states>
+    GrainModel<2>::crack_state_counts() const;
+    template std::array<double, 3>
+    GrainModel<2>::crack_length_by_mode() const;
+    template std::vector<unsigned int>
+    GrainModel<2>::cracked_points_by_type() const;
+  } // namespace Model
+} // namespace grainczm
