@@ -390,3 +390,15 @@ grainczm_expect_error(study_bad_value "the value 'hexagon' is not allowed"
   study ${CMAKE_SOURCE_DIR}/tests/cli/study_bad_value.prm)
 grainczm_expect_error(study_empty_values "Study/Values is empty"
   study ${CMAKE_SOURCE_DIR}/tests/cli/study_empty_values.prm)
+
+# Issue 25: SIGKILL at random moments leaves whole statistics (CSV and
+# HDF5, read back) and a checkpoint that resumes to the straight run.
+add_executable(dump_statistics_h5 dump_statistics_h5.cc)
+deal_ii_setup_target(dump_statistics_h5)
+add_test(NAME cli.kill_at_random_moments
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_kill.sh $<TARGET_FILE:grainczm>
+          $<TARGET_FILE:dump_statistics_h5> ${CMAKE_SOURCE_DIR}/tests/cli
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.kill_at_random_moments PROPERTIES
+  RESOURCE_LOCK output/test_interrupt
+  PASS_REGULAR_EXPRESSION "runs killed at random moments left whole statistics and checkpoints")

@@ -310,6 +310,9 @@ namespace grainczm
       const double factor = brazilian ? 2 / M_PI : 1.;
       while (std::getline(in, line))
         {
+          // A last line without its newline was cut by a killed run.
+          if (in.eof())
+            break;
           std::vector<double> row;
           std::stringstream   s(line);
           std::string         value;

@@ -4,6 +4,7 @@
 #include <grainczm/output/statistics_table.h>
 
 #include <iomanip>
+#include <sstream>
 
 namespace grainczm
 {
@@ -36,15 +37,21 @@ namespace grainczm
                          std::to_string(values.size()) + " values for " +
                          std::to_string(columns.size()) + " columns.");
       rows.push_back(values);
+      // Each row goes out in one write, so that a run killed at any moment
+      // leaves whole rows and at most a last line without its newline,
+      // which readers skip (Lab::read_curve).
+      std::ostringstream csv_row, text_row;
+      csv_row << std::setprecision(10);
+      text_row << std::setprecision(8);
       for (unsigned int c = 0; c < values.size(); ++c)
         {
-          csv << (c ? "," : "") << values[c];
-          text << (c ? " " : "") << std::setw(15) << values[c];
+          csv_row << (c ? "," : "") << values[c];
+          text_row << (c ? " " : "") << std::setw(15) << values[c];
         }
-      csv << '\n';
-      text << '\n';
-      csv.flush();
-      text.flush();
+      csv_row << '\n';
+      text_row << '\n';
+      csv << csv_row.str() << std::flush;
+      text << text_row.str() << std::flush;
 
       dealii::FullMatrix<double> table(rows.size(), columns.size());
       for (unsigned int r = 0; r < rows.size(); ++r)
@@ -53,10 +60,16 @@ namespace grainczm
       std::string names;
       for (const auto &column : columns)
         names += (names.empty() ? "" : ",") + column;
-      dealii::HDF5::File file((directory / "statistics.h5").string(),
-                              dealii::HDF5::File::FileAccessMode::create);
-      file.write_dataset("statistics", table);
-      file.set_attribute("columns", names);
+      // Written beside and renamed over the last one: a kill during the
+      // write leaves the previous file whole.
+      const auto part = directory / "statistics.h5.part";
+      {
+        dealii::HDF5::File file(part.string(),
+                                dealii::HDF5::File::FileAccessMode::create);
+        file.write_dataset("statistics", table);
+        file.set_attribute("columns", names);
+      }
+      std::filesystem::rename(part, directory / "statistics.h5");
     }
 
     const std::vector<std::vector<double>> &

@@ -17,8 +17,10 @@ namespace grainczm
      * grows: statistics.csv and statistics.txt are appended and flushed row
      * by row (ASPECT-style numbered header in the text file);
      * statistics.h5 (dataset "statistics", rows x columns, column names in
-     * the attribute "columns") is rewritten after every row. A run that is
-     * stopped keeps every row it accepted.
+     * the attribute "columns") is rewritten after every row, beside the last
+     * one and renamed over it. A run that is stopped keeps every row it
+     * accepted; one killed at any moment leaves whole rows (and at most a
+     * last CSV line without its newline) and a whole statistics.h5.
      */
     class StatisticsTable
     {
