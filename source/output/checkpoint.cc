@@ -1,6 +1,7 @@
 #include <grainczm/base/exceptions.h>
 #include <grainczm/output/checkpoint.h>
 
+#include <boost/archive/basic_archive.hpp>
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
 #include <boost/serialization/string.hpp>
@@ -15,8 +16,19 @@ namespace grainczm
   {
     namespace
     {
-      /// First line of every checkpoint file, with the format's version.
-      const std::string magic = "grainczm checkpoint, format 1";
+      /// First line of every checkpoint file, with the format's version:
+      /// raise it whenever the record or a state written into the file
+      /// changes its layout, so that an older checkpoint is refused by name
+      /// rather than read wrong.
+      const std::string magic_start = "grainczm checkpoint, format ";
+      const std::string magic       = magic_start + "2";
+      /// Second line: what else the binary layout depends on (the boost
+      /// archive's version; the build's word sizes).
+      const std::string build_line =
+        "boost archive " +
+        std::to_string(boost::archive::BOOST_ARCHIVE_VERSION()) +
+        ", sizeof(long) " + std::to_string(sizeof(long)) + ", sizeof(double) " +
+        std::to_string(sizeof(double));
 
       /// Throws on every process if @p message is non-empty on any: a
       /// process that stopped alone would leave the others waiting.
@@ -96,7 +108,7 @@ namespace grainczm
       try
         {
           std::ofstream out(file_in(fresh), std::ios::binary);
-          out << magic << '\n';
+          out << magic << '\n' << build_line << '\n';
           {
             boost::archive::binary_oarchive archive(out);
             RunRecord                       copy = record;
@@ -160,10 +172,27 @@ namespace grainczm
         try
           {
             std::ifstream in(file, std::ios::binary);
-            std::string   first_line;
+            std::string   first_line, second_line;
             std::getline(in, first_line);
             if (first_line != magic)
-              throw InputError("it does not start with '" + magic + "'");
+              throw InputError(
+                first_line.rfind(magic_start, 0) == 0 ?
+                  "'" + file.string() + "' is a checkpoint of format " +
+                    first_line.substr(magic_start.size()) +
+                    ", written by another version of grainczm; this one "
+                    "reads format " +
+                    magic.substr(magic_start.size()) +
+                    ": resume with the version that wrote it, or run anew "
+                    "(Run/Resume = false)." :
+                  "it does not start with '" + magic + "'");
+            std::getline(in, second_line);
+            if (second_line != build_line)
+              throw InputError("'" + file.string() +
+                               "' was written by a build whose binary "
+                               "layout differs (" +
+                               second_line + "; this build: " + build_line +
+                               "): resume with the build that wrote it, or "
+                               "run anew (Run/Resume = false).");
             {
               boost::archive::binary_iarchive archive(in);
               transfer(archive, record);

@@ -24,7 +24,8 @@ expect_error "holds no checkpoint" on2 "$prm/run_resume_rest.prm"
 on2 "$prm/run_resume_first.prm" > /dev/null || fail "the first part failed"
 grep -q "Stopped after Run/Maximum steps = 3 stages" "$stopped/log.txt" ||
   fail "the first part did not stop after 3 stages"
-# What does not fit: other physics, another process count, a damaged file.
+# What does not fit: other physics, another process count, a damaged file,
+# another checkpoint format or binary layout.
 expect_error "Explicit/Mass scaling = '50' \\(the checkpoint's: '100'\\)" \
   on2 "$prm/run_resume_changed.prm"
 expect_error "resume on as many MPI processes" \
@@ -32,6 +33,15 @@ expect_error "resume on as many MPI processes" \
 cp -r "$stopped/checkpoint" "$stopped/checkpoint.kept"
 truncate -s 1000 "$stopped/checkpoint/process-1-of-2.bin"
 expect_error "process-1-of-2.bin' (is not a readable|cannot be read)" \
+  on2 "$prm/run_resume_rest.prm"
+# A checkpoint of another format, or of a build with another binary layout.
+rm -rf "$stopped/checkpoint" && cp -r "$stopped/checkpoint.kept" "$stopped/checkpoint"
+sed -i '1s/format [0-9]*/format 1/' "$stopped/checkpoint/process-0-of-2.bin" "$stopped/checkpoint/process-1-of-2.bin"
+expect_error "is a checkpoint of format 1, written by another version of grainczm; this one reads format 2" \
+  on2 "$prm/run_resume_rest.prm"
+rm -rf "$stopped/checkpoint" && cp -r "$stopped/checkpoint.kept" "$stopped/checkpoint"
+sed -i '2s/boost archive [0-9]*/boost archive 999/' "$stopped/checkpoint/process-0-of-2.bin" "$stopped/checkpoint/process-1-of-2.bin"
+expect_error "was written by a build whose binary layout differs \\(boost archive 999" \
   on2 "$prm/run_resume_rest.prm"
 rm -rf "$stopped/checkpoint" && mv "$stopped/checkpoint.kept" "$stopped/checkpoint"
 # The resumed run: the same table as the straight one, byte for byte.
