@@ -402,3 +402,14 @@ add_test(NAME cli.kill_at_random_moments
 set_tests_properties(cli.kill_at_random_moments PROPERTIES
   RESOURCE_LOCK output/test_interrupt
   PASS_REGULAR_EXPRESSION "runs killed at random moments left whole statistics and checkpoints")
+
+# Issue 23: a model-level strength check. One straight boundary between two
+# grains at 30 and 45 degrees to the load, uniaxial and at 10 MPa: the peak
+# at Coulomb's closed form within 1 %. (The 45-degree mesh has a node on a
+# half step of the reader's coordinate grid, which once left its boundary
+# unpaired.)
+add_test(NAME cli.single_boundary_coulomb
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_coulomb.sh $<TARGET_FILE:grainczm> gmsh ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.single_boundary_coulomb PROPERTIES
+  PASS_REGULAR_EXPRESSION "single-boundary peaks at the Coulomb stress within 1 %")

@@ -221,9 +221,22 @@ namespace grainczm
       const double size = box.get_boundary_points().first.distance(
         box.get_boundary_points().second);
       const double tolerance = 1e-9 * size;
-      const auto   key       = [&](const dealii::Point<2> &p) {
-        return std::make_pair(std::llround(p[0] / tolerance),
-                              std::llround(p[1] / tolerance));
+      // A vertex's key is its position on a grid of the tolerance. Two
+      // copies of one node that differ in the last digits can round to
+      // neighbouring grid points (a coordinate at a half step), so a key
+      // already taken next to it is used instead.
+      using Key = std::pair<long long, long long>;
+      std::map<Key, Key> taken;
+      const auto         key = [&](const dealii::Point<2> &p) {
+        const Key k{std::llround(p[0] / tolerance),
+                    std::llround(p[1] / tolerance)};
+        for (long long di = -1; di <= 1; ++di)
+          for (long long dj = -1; dj <= 1; ++dj)
+            if (const auto it = taken.find({k.first + di, k.second + dj});
+                it != taken.end())
+              return it->second;
+        taken.emplace(k, k);
+        return k;
       };
       std::map<std::pair<std::pair<long long, long long>,
                          std::pair<long long, long long>>,
