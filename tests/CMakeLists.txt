@@ -413,3 +413,21 @@ add_test(NAME cli.single_boundary_coulomb
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.single_boundary_coulomb PROPERTIES
   PASS_REGULAR_EXPRESSION "single-boundary peaks at the Coulomb stress within 1 %")
+
+# Issue 25: a mutation fuzzer over the parameter layer and the MSH reader,
+# 30 s from the project's own prm files and meshes (a fixed seed, so that
+# CI is repeatable; --seed and --seconds by hand explore further). It must
+# find a crash where there is one.
+add_test(NAME cli.fuzz_inputs
+  COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_inputs.py $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR} output/test_fuzz --seconds 30 --seed 1
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.fuzz_inputs PROPERTIES
+  PASS_REGULAR_EXPRESSION "no crash, no internal error, no hang")
+add_test(NAME cli.fuzz_reports_a_crash
+  COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_inputs.py
+          ${CMAKE_SOURCE_DIR}/tests/fuzz/crashing_grainczm.sh
+          ${CMAKE_SOURCE_DIR} output/test_fuzz_crash --seconds 3 --seed 1
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.fuzz_reports_a_crash PROPERTIES
+  PASS_REGULAR_EXPRESSION "finding: .*status -11; input saved")
