@@ -5,7 +5,7 @@ peak before it, the 50th, 90th and 99th percentiles of the boundaries'
 tensile normal traction, compressive normal traction and shear traction
 magnitude, over the nominal stress (the axial stress; for a disc, 2P/(pi D)),
 per interface type and over all points. Reads statistics.csv and
-interfaces-NNNN.vtu of a run folder (Run/Snapshot every (steps) > 0).
+interfaces-NNNN.vtu of a run folder, and the slips over the segments' lengths (Run/Snapshot every (steps) > 0).
     python3 scripts/traction_percentiles.py <run folder> [fraction] [--disc]"""
 import csv
 import glob
@@ -21,6 +21,8 @@ def arrays(vtu):
     found = {}
     for m in re.finditer(r'<DataArray type="[^"]+" Name="([^"]+)"[^>]*>(.*?)</DataArray>', text, re.S):
         found[m.group(1)] = [float(v) for v in m.group(2).split()]
+    points = re.search(r'<Points>\s*<DataArray[^>]*>(.*?)</DataArray>', text, re.S)
+    found["Points"] = [float(v) for v in points.group(1).split()]
     return found
 
 
@@ -48,6 +50,7 @@ def main(folder, fraction, disc):
     nominal = stress[step]
     a = arrays(files[step])
     normal, shear, types = a["normal_traction_Pa"], a["shear_traction_Pa"], a["interface_type"]
+    xyz, slip = a["Points"] if "Points" in a else None, a.get("slip_m")
     print("%s: step %d of the peak's %d, nominal stress %.2f MPa (%.0f %% of the peak %.2f MPa)"
           % (folder, step, peak_step, nominal / 1e6, 100 * nominal / stress[peak_step], stress[peak_step] / 1e6))
     print("| interface type | points | tension p50 / p90 / p99 | compression p50 / p90 / p99 | shear p50 / p90 / p99 |")
@@ -67,6 +70,21 @@ def main(folder, fraction, disc):
             " / ".join("%.2f" % percentile(tension, q) for q in (0.5, 0.9, 0.99)),
             " / ".join("%.2f" % percentile(compression, q) for q in (0.5, 0.9, 0.99)),
             " / ".join("%.2f" % percentile(magnitude, q) for q in (0.5, 0.9, 0.99))))
+    if slip is not None:
+        ratios = slip_over_length(xyz, slip)
+        print("slip over the segment length: p99 %.2g, largest %.2g (%d segments)"
+              % (percentile(ratios, 0.99), max(ratios), len(ratios)))
+
+
+def slip_over_length(xyz, slip):
+    """Per segment: the larger |slip| of its two points over its length."""
+    ratios = []
+    for i in range(len(xyz) // 6):
+        x0, y0, x1, y1 = xyz[6 * i], xyz[6 * i + 1], xyz[6 * i + 3], xyz[6 * i + 4]
+        length = math.hypot(x1 - x0, y1 - y0)
+        if length > 0:
+            ratios.append(max(abs(slip[2 * i]), abs(slip[2 * i + 1])) / length)
+    return ratios
 
 
 if __name__ == "__main__":
