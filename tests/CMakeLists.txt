@@ -27,6 +27,13 @@ add_test(NAME cli.mesh_small
 set_tests_properties(cli.mesh_small PROPERTIES
   PASS_REGULAR_EXPRESSION "Mesh: [0-9]+ cells, [0-9]+ nodes .*interface segments over")
 
+# A disc whose tessellation once left a sliver of its rim to no grain.
+add_test(NAME cli.mesh_disc_25mm
+  COMMAND grainczm mesh ${CMAKE_SOURCE_DIR}/tests/cli/mesh_disc_25mm.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.mesh_disc_25mm PROPERTIES
+  PASS_REGULAR_EXPRESSION "Mesh: [0-9]+ cells, [0-9]+ nodes .*interface segments over")
+
 add_test(NAME cli.run_small
   COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_small.prm
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

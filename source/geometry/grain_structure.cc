@@ -866,8 +866,8 @@ namespace grainczm
 
               // Merge b into a everywhere. A triangular grain on the edge
               // degenerates to a segment and disappears (the neighbours'
-              // sides now meet and take its area); every other grain must
-              // keep three vertices.
+              // sides now meet and take its area), unless it lies on the
+              // disc's rim; every other grain must keep three vertices.
               std::vector<std::vector<unsigned int>> new_vertices(
                 grains_.size());
               std::vector<std::vector<bool>> new_arcs(grains_.size());
@@ -884,7 +884,12 @@ namespace grainczm
                     new_arcs[g]);
                   if (v.size() < 3)
                     {
-                      if (g == edge.grain[0] || g == edge.grain[1])
+                      // A grain on the rim would leave the area between
+                      // its chord and the arc to no grain.
+                      const bool on_rim = std::find(arc_after[g].begin(),
+                                                    arc_after[g].end(),
+                                                    true) != arc_after[g].end();
+                      if ((g == edge.grain[0] || g == edge.grain[1]) && !on_rim)
                         removed[g] = true;
                       else
                         allowed = false;
