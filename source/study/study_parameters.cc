@@ -85,7 +85,8 @@ namespace grainczm
                         "",
                         Patterns::FileName(),
                         "The run or suite file every case starts from, "
-                        "relative to the study file.");
+                        "relative to the study file named on the command "
+                        "line.");
       prm.declare_entry("Base command",
                         "suite",
                         Patterns::Selection("suite|run"),
