@@ -389,6 +389,13 @@ set_tests_properties(cli.study_resume PROPERTIES FIXTURES_REQUIRED study_tiny
   RESOURCE_LOCK output/test_study_tiny PROCESSORS 2
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   PASS_REGULAR_EXPRESSION "resumed study: 3 cases read back, 1 run anew, the same results")
+add_test(NAME cli.study_interrupt_and_resume
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_study_interrupt.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli output/test_study_tiny
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.study_interrupt_and_resume PROPERTIES FIXTURES_REQUIRED study_tiny
+  RESOURCE_LOCK output/test_study_tiny
+  PASS_REGULAR_EXPRESSION "interrupted study resumed: a case read back, one resumed, the same results")
 grainczm_expect_error(study_set_by_suite "the suite sets this entry for each of its tests \\(test brazilian runs with 0.01\\)"
   study ${CMAKE_SOURCE_DIR}/tests/cli/study_set_by_suite.prm)
 grainczm_expect_error(study_unknown_entry "Study/Entry 'Mesh/Elements acros a grain' is not an entry of a suite file"
