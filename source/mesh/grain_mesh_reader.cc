@@ -5,12 +5,14 @@
 #include <grainczm/materials/material_library.h>
 #include <grainczm/mesh/grain_mesh_reader.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <numeric>
 #include <set>
 #include <sstream>
+#include <vector>
 
 namespace grainczm
 {
@@ -50,64 +52,201 @@ namespace grainczm
         return i;
       }
 
+      /// The lines of the section that starts with @p begin (without it)
+      /// up to @p end; empty if there is none.
+      std::vector<std::string>
+      section_lines(const std::string &text,
+                    const std::string &begin,
+                    const std::string &end)
+      {
+        std::vector<std::string> lines;
+        const auto               from = text.find(begin + "\n");
+        if (from == std::string::npos)
+          return lines;
+        std::istringstream in(text.substr(from + begin.size() + 1));
+        std::string        line;
+        while (std::getline(in, line))
+          {
+            if (!line.empty() && line.back() == '\r')
+              line.pop_back();
+            if (line == end)
+              return lines;
+            lines.push_back(line);
+          }
+        return {}; // no end: the caller names the truncation
+      }
+
+      /// Whole-line integers or numbers: exactly @p count of them.
+      template <typename T>
+      bool
+      parse_line(const std::string &line,
+                 const std::size_t  count,
+                 std::vector<T>    &values)
+      {
+        std::istringstream in(line);
+        values.assign(count, T());
+        for (auto &v : values)
+          if (!(in >> v))
+            return false;
+        std::string rest;
+        return !(in >> rest);
+      }
+
       /**
-       * The $Elements section of an MSH 4.x file checked before deal.II
-       * reads it: every element of a type the model can use (points, 2-node
-       * lines, 3-node triangles, 4-node quadrilaterals) and every element
-       * tag given once. Throws InputError naming the file and the fault.
+       * The $Nodes and $Elements sections of an MSH 4.x file checked line
+       * by line before deal.II reads them, since deal.II's reader trusts
+       * the file (a damaged one can make it write out of bounds): every
+       * block header and count, every node tag (once, within the stated
+       * range), every coordinate (finite), every element of a type the
+       * model can use (points, 2-node lines, 3-node triangles, 4-node
+       * quadrilaterals) with its own tag and nodes that exist. Throws
+       * InputError naming the file, the line and the fault.
        */
       void
-      check_elements(const std::string &text, const std::string &file)
+      check_nodes_and_elements(const std::string &text, const std::string &file)
       {
         const auto format = text.find("$MeshFormat");
-        const auto begin  = text.find("$Elements");
-        if (format == std::string::npos || begin == std::string::npos)
+        if (format == std::string::npos)
           return;
         double version = 0;
         std::istringstream(text.substr(format + 11, 16)) >> version;
         if (version < 4)
           return;
-        std::istringstream in(text.substr(begin + 9));
-        std::size_t n_blocks = 0, n_elements = 0, min_tag = 0, max_tag = 0;
-        if (!(in >> n_blocks >> n_elements >> min_tag >> max_tag))
-          return; // deal.II's reader names the damage
-        const std::map<int, const char *> usable   = {{15, "point"},
-                                                      {1, "2-node line"},
-                                                      {2, "3-node triangle"},
-                                                      {3,
-                                                       "4-node quadrilateral"}};
+        const auto fault = [&](const std::string &section,
+                               const std::size_t  line,
+                               const std::string &what) {
+          return InputError("The mesh file '" + file + "': line " +
+                            std::to_string(line + 1) + " of its " + section +
+                            " section " + what + "; the file is damaged.");
+        };
+        const auto nodes = section_lines(text, "$Nodes", "$EndNodes");
+        if (nodes.empty())
+          throw InputError("The mesh file '" + file +
+                           "' has no complete $Nodes section (no $EndNodes: "
+                           "truncated?).");
+        std::vector<long long> header;
+        if (!parse_line(nodes[0], 4, header) || header[0] < 0 ||
+            header[1] < 0 || header[2] > header[3])
+          throw fault("$Nodes",
+                      0,
+                      "is not 'blocks nodes smallest-tag largest-tag'");
+        std::set<long long> node_tags;
+        std::size_t         l = 1;
+        for (long long b = 0; b < header[0]; ++b)
+          {
+            std::vector<long long> block;
+            if (l >= nodes.size() || !parse_line(nodes[l], 4, block) ||
+                block[2] < 0 || block[2] > 1 || block[3] < 0)
+              throw fault(
+                "$Nodes",
+                l,
+                "is not a block header 'dimension entity parametric count'");
+            ++l;
+            const long long count = block[3];
+            if (l + 2 * count > nodes.size())
+              throw fault(
+                "$Nodes",
+                l,
+                "starts a block of more nodes than the section holds");
+            for (long long k = 0; k < count; ++k, ++l)
+              {
+                std::vector<long long> tag;
+                if (!parse_line(nodes[l], 1, tag) || tag[0] < header[2] ||
+                    tag[0] > header[3])
+                  throw fault("$Nodes",
+                              l,
+                              "is not a node tag within " +
+                                std::to_string(header[2]) + "-" +
+                                std::to_string(header[3]));
+                if (!node_tags.insert(tag[0]).second)
+                  throw fault("$Nodes", l, "gives a node tag twice");
+              }
+            const std::size_t coordinates =
+              3 + (block[2] == 1 ? std::max<long long>(block[0], 0) : 0);
+            for (long long k = 0; k < count; ++k, ++l)
+              {
+                std::vector<double> x;
+                if (!parse_line(nodes[l], coordinates, x) ||
+                    !std::all_of(x.begin(), x.end(), [](const double v) {
+                      return std::isfinite(v);
+                    }))
+                  throw fault("$Nodes",
+                              l,
+                              "is not a node's " + std::to_string(coordinates) +
+                                " finite coordinates");
+              }
+          }
+        if (l != nodes.size() ||
+            static_cast<long long>(node_tags.size()) != header[1])
+          throw fault("$Nodes",
+                      std::min(l, nodes.size() - 1),
+                      "does not end the section after the stated " +
+                        std::to_string(header[1]) + " nodes");
+
+        const auto elements = section_lines(text, "$Elements", "$EndElements");
+        if (elements.empty())
+          throw InputError("The mesh file '" + file +
+                           "' has no complete $Elements section (no "
+                           "$EndElements: truncated?).");
+        if (!parse_line(elements[0], 4, header) || header[0] < 0 ||
+            header[1] < 0)
+          throw fault("$Elements",
+                      0,
+                      "is not 'blocks elements smallest-tag largest-tag'");
         const std::map<int, unsigned int> nodes_of = {{15, 1},
                                                       {1, 2},
                                                       {2, 3},
                                                       {3, 4}};
-        std::set<std::size_t>             tags;
-        for (std::size_t b = 0; b < n_blocks; ++b)
+        std::set<long long>               element_tags;
+        l = 1;
+        for (long long b = 0; b < header[0]; ++b)
           {
-            int         dim, entity, type;
-            std::size_t count;
-            if (!(in >> dim >> entity >> type >> count))
-              return;
-            if (usable.count(type) == 0)
+            std::vector<long long> block;
+            if (l >= elements.size() || !parse_line(elements[l], 4, block) ||
+                block[3] < 0)
+              throw fault(
+                "$Elements",
+                l,
+                "is not a block header 'dimension entity type count'");
+            if (nodes_of.count(block[2]) == 0)
               throw InputError(
                 "The mesh file '" + file + "' has elements of gmsh type " +
-                std::to_string(type) +
+                std::to_string(block[2]) +
                 ", which the model cannot use: only points, 2-node lines, "
                 "3-node triangles and 4-node quadrilaterals (first-order "
                 "elements: mesh with gmsh -order 1, meshes/README.md).");
-            for (std::size_t e = 0; e < count; ++e)
+            ++l;
+            const unsigned int n = nodes_of.at(block[2]);
+            if (l + block[3] > elements.size())
+              throw fault(
+                "$Elements",
+                l,
+                "starts a block of more elements than the section holds");
+            for (long long k = 0; k < block[3]; ++k, ++l)
               {
-                std::size_t tag, node;
-                if (!(in >> tag))
-                  return;
-                for (unsigned int k = 0; k < nodes_of.at(type); ++k)
-                  in >> node;
-                if (!tags.insert(tag).second)
+                std::vector<long long> element;
+                if (!parse_line(elements[l], 1 + n, element))
+                  throw fault("$Elements",
+                              l,
+                              "is not an element tag and its " +
+                                std::to_string(n) + " nodes");
+                if (!element_tags.insert(element[0]).second)
                   throw InputError("The mesh file '" + file +
                                    "' gives the element tag " +
-                                   std::to_string(tag) +
+                                   std::to_string(element[0]) +
                                    " twice: every element needs its own tag.");
+                for (unsigned int j = 1; j <= n; ++j)
+                  if (node_tags.count(element[j]) == 0)
+                    throw fault("$Elements",
+                                l,
+                                "names the node " + std::to_string(element[j]) +
+                                  ", which $Nodes does not have");
               }
           }
+        if (l != elements.size())
+          throw fault("$Elements",
+                      l,
+                      "does not end the section after its blocks");
       }
     } // namespace
 
@@ -129,7 +268,7 @@ namespace grainczm
                          "' is not a complete gmsh MSH file (no $MeshFormat or "
                          "no $EndElements: truncated?).");
       const auto names = physical_names(text);
-      check_elements(text, file);
+      check_nodes_and_elements(text, file);
 
       dealii::GridIn<2> grid_in;
       grid_in.attach_triangulation(triangulation);

@@ -122,7 +122,8 @@ def main():
     for path in sorted(glob.glob(os.path.join(a.source, "tests", "fuzz", "regressions", "*"))):
         data = open(path, "rb").read()
         if path.endswith(".msh"):
-            check([a.grainczm, "run", mesh_prm(path, materials)], [(os.path.basename(path), data)],
+            material = coulomb if "inclined" in os.path.basename(path) else materials
+            check([a.grainczm, "run", mesh_prm(path, material)], [(os.path.basename(path), data)],
                   "regression " + os.path.basename(path))
         else:
             check([a.grainczm, "materials", path], [(os.path.basename(path), data)],
