@@ -3,7 +3,6 @@
 #include <grainczm/base/exceptions.h>
 #include <grainczm/base/parameter_file.h>
 #include <grainczm/commands/commands.h>
-#include <grainczm/materials/material_library.h>
 #include <grainczm/study/mesh_sequence.h>
 #include <grainczm/study/study_parameters.h>
 
@@ -104,11 +103,8 @@ namespace
   void
   resolve(Study::StudyParameters &study)
   {
-    const ParameterFile      base(study.base_file);
     dealii::ParameterHandler prm;
-    Materials::MaterialLibrary::declare_parameters(prm, base);
-    Commands::declare_run_defaults(prm);
-    base.parse(prm);
+    Commands::read_run_file(prm, ParameterFile(study.base_file));
     Study::resolve_and_check(study.variations, study.base_is_suite, prm);
   }
 

@@ -23,16 +23,6 @@ namespace grainczm
     {
       using dealii::ParameterHandler;
 
-      /// A run file's parameters: declared, with @p file's materials, and
-      /// parsed.
-      void
-      read_run_file(ParameterHandler &prm, const ParameterFile &file)
-      {
-        Materials::MaterialLibrary::declare_parameters(prm, file);
-        declare_run_sections(prm);
-        file.parse(prm);
-      }
-
       /// The default of every entry a run file can set (ShortPRM text).
       std::string
       default_parameter_text(const ParameterFile &file)
@@ -45,6 +35,14 @@ namespace grainczm
         return text.str();
       }
     } // namespace
+
+    void
+    read_run_file(ParameterHandler &prm, const ParameterFile &file)
+    {
+      Materials::MaterialLibrary::declare_parameters(prm, file);
+      declare_run_sections(prm);
+      file.parse(prm);
+    }
 
     void
     declare_run_sections(ParameterHandler &prm)

@@ -7,7 +7,6 @@
 #include <grainczm/base/process_groups.h>
 #include <grainczm/commands/commands.h>
 #include <grainczm/lab/suite.h>
-#include <grainczm/materials/material_library.h>
 #include <grainczm/run/side_by_side.h>
 #include <grainczm/study/results_table.h>
 #include <grainczm/study/study_parameters.h>
@@ -24,15 +23,6 @@ namespace grainczm
   {
     namespace
     {
-      /// Everything a run or suite file may hold, as read from @p file.
-      void
-      parse_run_file(const ParameterFile &file, dealii::ParameterHandler &prm)
-      {
-        Materials::MaterialLibrary::declare_parameters(prm, file);
-        declare_run_defaults(prm);
-        file.parse(prm);
-      }
-
       /// The lab tests a case ran, measured from their statistics.csv.
       std::vector<Lab::TestResult>
       measure_case(const std::string &case_file,
@@ -41,7 +31,7 @@ namespace grainczm
       {
         const ParameterFile      file(case_file);
         dealii::ParameterHandler prm;
-        parse_run_file(file, prm);
+        read_run_file(prm, file);
         Lab::SuiteParameters parameters;
         parameters.parse_parameters(prm);
         const auto measure = [&](const Lab::TestSpecification &test,
@@ -100,7 +90,7 @@ namespace grainczm
             std::ofstream(probe) << Lab::test_parameters(
               test, suite, case_file, probe.parent_path().string());
             dealii::ParameterHandler prm;
-            parse_run_file(ParameterFile(probe.string()), prm);
+            read_run_file(prm, ParameterFile(probe.string()));
             std::filesystem::remove(probe);
             for (unsigned int v = 0; v < study.variations.size(); ++v)
               {
@@ -149,7 +139,7 @@ namespace grainczm
       study.parse_parameters(prm, file.path());
       {
         dealii::ParameterHandler base;
-        parse_run_file(ParameterFile(study.base_file), base);
+        read_run_file(base, ParameterFile(study.base_file));
         Study::resolve_and_check(study.variations, study.base_is_suite, base);
       }
       const auto cases = Study::cases(study.variations);
@@ -178,7 +168,7 @@ namespace grainczm
             // The values of one case must also go together (a suite's
             // checks across entries): said now, not after the others ran.
             dealii::ParameterHandler check;
-            parse_run_file(ParameterFile(case_file(i)), check);
+            read_run_file(check, ParameterFile(case_file(i)));
             Lab::SuiteParameters suite;
             suite.parse_parameters(check);
             if (study.base_is_suite)

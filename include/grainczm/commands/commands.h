@@ -54,6 +54,10 @@ namespace grainczm
     /// the project's prm files and still refuses a misspelled entry).
     void
     declare_run_sections(dealii::ParameterHandler &prm);
+    /// A run or suite file's parameters: declared, with @p file's
+    /// materials, and parsed into @p prm.
+    void
+    read_run_file(dealii::ParameterHandler &prm, const ParameterFile &file);
     void
     declare_run_defaults(dealii::ParameterHandler &prm);
     void
