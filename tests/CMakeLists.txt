@@ -217,7 +217,7 @@ add_test(NAME cli.displacement_control_stops_at_snap_back
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.displacement_control_stops_at_snap_back PROPERTIES
   FIXTURES_REQUIRED snapback_bar
-  PASS_REGULAR_EXPRESSION "axial stress +-23\\.[1-4][0-9]* MPa  Newton [0-9]+  \\[[0-9]+ s[^\n]*\\]\n(displacement control: Newton fails[^\n]*\n)+Stopped at platen displacement [^\n]*snap-back[^\n]*Every accepted step is in statistics.csv")
+  PASS_REGULAR_EXPRESSION "axial stress +-23\\.[1-4][0-9]* MPa  Newton [0-9]+  \\[[0-9]+ s[^\n]*\\]\n(displacement control: Newton fails[^\n]*\n)+Stopped in step [0-9]+ \\(time [^)]*\\): no step from platen displacement -[0-9.e-]+ m converges[^\n]*snap-back[^\n]* largest out-of-balance force [^\n]* at DoF [0-9]+ \\(y at \\([0-9.]+, 50\\) mm\\)\\. Every accepted step is in statistics.csv; the last one, step [0-9]+, is the run's end in the checkpoint in output/test_snapback/checkpoint\\.")
 
 # Issue 6 and 5: a small Brazilian disc (44 grains). The implicit solver
 # traces it through the peak to 50 % post-peak (snap-backs under dissipation
@@ -251,7 +251,17 @@ add_test(NAME cli.brazilian_ends_at_split
   COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_brazilian_small_split.prm
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.brazilian_ends_at_split PROPERTIES
+  FIXTURES_SETUP brazilian_split
   PASS_REGULAR_EXPRESSION "stage taken again in halves[^\n]*\nstage +[0-9]+ [^\n]*\nStopped at the drop: the axial stress fell by 2[0-9.]+ MPa in this stage, more than 0.2 of the peak 3(6\\.[5-9]|7\\.)[0-9]* MPa")
+# Issue 25: the same run stopped while halves of a refined stage are still
+# to be taken; resumed, byte for byte the straight run above.
+add_test(NAME cli.resume_inside_peak_refinement
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_resume_refinement.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.resume_inside_peak_refinement PROPERTIES
+  FIXTURES_REQUIRED brazilian_split
+  PASS_REGULAR_EXPRESSION "resumed inside a refinement: identical to the straight run")
 # The same disc under IMPL-EX damage integration: to 50 % post-peak under
 # displacement control, the explicit solver's peak within 3 %.
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/output/test_brazilian_impl_ex)

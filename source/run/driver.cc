@@ -10,6 +10,7 @@
 #include <grainczm/mesh/grain_mesh_reader.h>
 #include <grainczm/model/grain_model.h>
 #include <grainczm/model/partition.h>
+#include <grainczm/model/vector_entries.h>
 #include <grainczm/output/checkpoint.h>
 #include <grainczm/output/snapshots.h>
 #include <grainczm/output/statistics_table.h>
@@ -170,7 +171,8 @@ namespace grainczm
        * verdict. Collective.
        */
       std::string
-      state_fault(const Solvers::Stepper         &stepper,
+      state_fault(const Model::GrainModel<2>     &model,
+                  const Solvers::Stepper         &stepper,
                   const Solvers::StepOutcome     &outcome,
                   const std::vector<double>      &row,
                   const std::vector<std::string> &columns)
@@ -180,35 +182,14 @@ namespace grainczm
             {
               // Where: the DoF whose displacement is not finite, or the
               // largest.
-              const auto &u     = stepper.displacement();
-              double      worst = -1.;
-              double      dof   = -1.;
-              for (const auto index : u.locally_owned_elements())
-                {
-                  const double value = u(index);
-                  const double size  = std::isfinite(value) ?
-                                         std::abs(value) :
-                                         std::numeric_limits<double>::max();
-                  if (size > worst)
-                    {
-                      worst = size;
-                      dof   = static_cast<double>(index);
-                    }
-                }
-              const MPI_Comm communicator = u.get_mpi_communicator();
-              const double   largest =
-                dealii::Utilities::MPI::max(worst, communicator);
-              const double where =
-                dealii::Utilities::MPI::max(worst == largest ? dof : -1.,
-                                            communicator);
+              const Model::LargestEntry where =
+                Model::largest_entry(model, stepper.displacement());
               const std::string verdict = stepper.fault(outcome);
               return "the statistics column " + columns[i] + " is " +
                      text(row[i]) + " (largest displacement " +
-                     (largest == std::numeric_limits<double>::max() ?
-                        std::string("not finite") :
-                        text(largest) + " m") +
-                     ", at DoF " +
-                     std::to_string(static_cast<long long>(where)) + ")" +
+                     (std::isfinite(where.value) ? text(where.value) + " m" :
+                                                   std::string("not finite")) +
+                     ", at " + Model::describe_location(where) + ")" +
                      (verdict.empty() ? "" : "; " + verdict);
             }
         return stepper.fault(outcome);
@@ -443,7 +424,18 @@ namespace grainczm
           log << outcome.notes;
           if (!outcome.converged)
             {
-              log << outcome.failure;
+              // The state of the last accepted step is good: it ends the
+              // run as its checkpoint.
+              log << "Stopped in " << name << " " << step + 1 << " (time "
+                  << stepper->snapshot_time() << "): " << outcome.failure
+                  << " Every accepted " << name << " is in statistics.csv; "
+                  << (run.checkpoint_every > 0 ?
+                        "the last one, " + name + " " + std::to_string(step) +
+                          ", is the run's end in the checkpoint in " +
+                          checkpoint.directory().string() + "." :
+                        std::string("there is no checkpoint (Run/"
+                                    "Checkpoint every (stages) = 0)."))
+                  << "\n";
               break;
             }
           ++step;
@@ -469,7 +461,7 @@ namespace grainczm
           row.insert(row.end(), outcome.columns.begin(), outcome.columns.end());
           // A faulty state never reaches the statistics or a checkpoint.
           if (const std::string fault =
-                state_fault(*stepper, outcome, row, columns);
+                state_fault(model, *stepper, outcome, row, columns);
               !fault.empty())
             {
               const std::string message =

@@ -1,5 +1,6 @@
 #include <deal.II/base/timer.h>
 
+#include <grainczm/model/vector_entries.h>
 #include <grainczm/solvers/newton.h>
 #include <grainczm/solvers/path_following.h>
 #include <grainczm/solvers/stepper.h>
@@ -92,7 +93,16 @@ namespace grainczm
           outcome.converged = result.converged;
           if (!result.converged)
             {
-              outcome.failure = failure_reason();
+              // Where the last try's equilibrium fails most.
+              const Model::LargestEntry worst =
+                Model::largest_entry(model, model.right_hand_side());
+              std::ostringstream where;
+              where << " The last try's largest out-of-balance force, "
+                    << worst.value << " N/m ("
+                    << worst.value / model.force_scale()
+                    << " of the force scale), is at "
+                    << Model::describe_location(worst) << ".";
+              outcome.failure = failure_reason() + where.str();
               return outcome;
             }
           outcome.platen_displacement = result.load_factor;
@@ -181,8 +191,8 @@ namespace grainczm
         failure_reason() const
         {
           std::ostringstream reason;
-          reason << "Stopped at platen displacement " << solver.load_factor()
-                 << " m: no step converges even after " << loading.max_cut_backs
+          reason << "no step from platen displacement " << solver.load_factor()
+                 << " m converges, even after " << loading.max_cut_backs
                  << " cut-backs";
           if (parameters.damage_integration == DamageIntegration::impl_ex)
             reason
@@ -198,7 +208,7 @@ namespace grainczm
           else if (parameters.constraint == Constraint::displacement)
             reason << " (a snap-back: Path following/Constraint = automatic "
                       "traces it)";
-          reason << ". Every accepted step is in statistics.csv.\n";
+          reason << ".";
           return reason.str();
         }
 
