@@ -468,14 +468,15 @@ TEST(CohesiveLaw, HeldDamageIsTheSecantOfThatDamage)
   // Intact and below the peak: the pre-peak envelope itself.
   const Tensor2 pre_peak = jump(0.6 * u_p, 0.);
   const auto    intact   = law.evaluate(pre_peak, History<2>());
-  const auto    held_0   = law.evaluate(pre_peak, History<2>(), 0.);
+  const auto held_0 = law.evaluate_with_held_damage(pre_peak, History<2>(), 0.);
   EXPECT_DOUBLE_EQ(held_0.traction[0], intact.traction[0]);
   EXPECT_DOUBLE_EQ(held_0.tangent[0][0], intact.tangent[0][0]);
 
   // Intact beyond the peak with no damage held: the secant through the
   // peak, sigma = f_t u / u_p, above the strength (the step's error, which
   // the implicit update at commit corrects).
-  const auto beyond = law.evaluate(jump(1.5 * u_p, 0.), History<2>(), 0.);
+  const auto beyond =
+    law.evaluate_with_held_damage(jump(1.5 * u_p, 0.), History<2>(), 0.);
   EXPECT_NEAR(beyond.traction[0], 1.5 * f_t, 1e-9 * f_t);
   EXPECT_NEAR(beyond.tangent[0][0], f_t / u_p, 1e-9 * f_t / u_p);
   EXPECT_EQ(beyond.history.max_damage, 0.); // the damage is not integrated
@@ -487,7 +488,8 @@ TEST(CohesiveLaw, HeldDamageIsTheSecantOfThatDamage)
   ASSERT_NEAR(damaged.max_damage, 0.3, 1e-6);
   const Tensor2 inside = 0.7 * turn;
   const auto    free   = law.evaluate(inside, damaged);
-  const auto    held   = law.evaluate(inside, damaged, damaged.max_damage);
+  const auto    held =
+    law.evaluate_with_held_damage(inside, damaged, damaged.max_damage);
   EXPECT_NEAR(held.traction[0], free.traction[0], 1e-9 * f_t);
   EXPECT_NEAR(held.tangent[0][0], free.tangent[0][0], 1e-9 * f_t / u_p);
 
@@ -496,7 +498,7 @@ TEST(CohesiveLaw, HeldDamageIsTheSecantOfThatDamage)
   // implicit law there softens.
   const double D = 0.5;
   const double u = u_p + 0.8 * L_I;
-  const auto   r = law.evaluate(jump(u, 0.), damaged, D);
+  const auto   r = law.evaluate_with_held_damage(jump(u, 0.), damaged, D);
   const double k = SofteningFunction::chi(D) * f_t / (u_p + D * L_I);
   EXPECT_NEAR(r.traction[0], k * u, 1e-9 * f_t);
   EXPECT_NEAR(r.tangent[0][0], k, 1e-9 * k);
@@ -505,14 +507,15 @@ TEST(CohesiveLaw, HeldDamageIsTheSecantOfThatDamage)
   EXPECT_EQ(r.history.max_damage, damaged.max_damage);
 
   // A held damage below the committed one is the committed one.
-  const auto low = law.evaluate(inside, damaged, 0.1);
+  const auto low = law.evaluate_with_held_damage(inside, damaged, 0.1);
   EXPECT_NEAR(low.traction[0], free.traction[0], 1e-9 * f_t);
 
   // Shear beyond the peak under compression: the secant is stiffening,
   // not softening, in the slip (positive tangent).
   const double closure = closure_for(p, 10 * MPa);
   const double s_p     = p.peak_slip(10 * MPa);
-  const auto   shear = law.evaluate(jump(-closure, 2 * s_p), History<2>(), 0.);
+  const auto   shear =
+    law.evaluate_with_held_damage(jump(-closure, 2 * s_p), History<2>(), 0.);
   EXPECT_GT(shear.tangent[1][1], 0.);
   EXPECT_GT(shear.traction[1], 0.);
 }

@@ -15,6 +15,7 @@
 #include <grainczm/mesh/grain_mesh_reader.h>
 #include <grainczm/model/grain_model.h>
 #include <grainczm/model/node_block_stiffness.h>
+#include <grainczm/postprocess/postprocessor.h>
 #include <grainczm/solvers/newton.h>
 
 #include "model_fixtures.h"
@@ -49,8 +50,9 @@ TEST(Model, OneMineralWithStiffInterfacesGivesPlaneStrainModulus)
               nu / (1 - nu),
               0.005 * nu / (1 - nu));
   // Gauges inside the specimen see the same homogeneous strains.
+  Postprocess::GaugeStrains gauges;
   const auto [gauge_axial, gauge_lateral] =
-    specimen.model->gauge_strains(specimen.u);
+    gauges.measure(*specimen.model, specimen.u);
   EXPECT_NEAR(gauge_axial, strain, 0.005 * strain);
   EXPECT_NEAR(gauge_lateral,
               nu / (1 - nu) * strain,
@@ -171,7 +173,7 @@ TEST_P(PullingTwoBlocksApart, CostsTheLawsWork)
   // The same energy went into the interfaces; nothing is left in the blocks.
   EXPECT_NEAR(specimen.model->interface_work(), expected, 0.01 * expected);
   EXPECT_LT(specimen.model->grain_energy(specimen.u), 1e-6 * expected);
-  const auto counts = specimen.model->crack_state_counts();
+  const auto counts = Postprocess::crack_state_counts(*specimen.model);
   EXPECT_EQ(
     counts[static_cast<unsigned int>(CohesiveLaw::CrackState::broken_tensile)],
     specimen.model->n_interface_points());

@@ -2,6 +2,7 @@
 #include <grainczm/cohesive_law/softening_function.h>
 
 #include <Sacado.hpp>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -399,8 +400,54 @@ namespace grainczm
     template <int dim>
     Response<dim>
     Law<dim>::evaluate(const dealii::Tensor<1, dim> &jump,
+                       const History<dim>           &committed) const
+    {
+      return evaluate_held(jump, committed, -1.);
+    }
+
+    template <int dim>
+    Response<dim>
+    Law<dim>::evaluate_with_held_damage(const dealii::Tensor<1, dim> &jump,
+                                        const History<dim>           &committed,
+                                        const double held_damage) const
+    {
+      return evaluate_held(jump, committed, std::max(0., held_damage));
+    }
+
+    template <int dim>
+    dealii::Tensor<1, dim>
+    Law<dim>::traction(const dealii::Tensor<1, dim> &jump,
                        const History<dim>           &committed,
-                       const double                  held_damage) const
+                       History<dim>                 &updated,
+                       double                       *stored_energy,
+                       double *frictional_dissipation) const
+    {
+      return traction_held(
+        jump, committed, updated, stored_energy, frictional_dissipation, -1.);
+    }
+
+    template <int dim>
+    dealii::Tensor<1, dim>
+    Law<dim>::traction_with_held_damage(const dealii::Tensor<1, dim> &jump,
+                                        const History<dim>           &committed,
+                                        History<dim>                 &updated,
+                                        double      *stored_energy,
+                                        double      *frictional_dissipation,
+                                        const double held_damage) const
+    {
+      return traction_held(jump,
+                           committed,
+                           updated,
+                           stored_energy,
+                           frictional_dissipation,
+                           std::max(0., held_damage));
+    }
+
+    template <int dim>
+    Response<dim>
+    Law<dim>::evaluate_held(const dealii::Tensor<1, dim> &jump,
+                            const History<dim>           &committed,
+                            const double                  held_damage) const
     {
       std::array<ADNumber<dim>, dim> jump_ad, traction_ad;
       for (unsigned int d = 0; d < dim; ++d)
@@ -431,12 +478,12 @@ namespace grainczm
 
     template <int dim>
     dealii::Tensor<1, dim>
-    Law<dim>::traction(const dealii::Tensor<1, dim> &jump,
-                       const History<dim>           &committed,
-                       History<dim>                 &updated,
-                       double                       *stored_energy,
-                       double                       *frictional_dissipation,
-                       const double                  held_damage) const
+    Law<dim>::traction_held(const dealii::Tensor<1, dim> &jump,
+                            const History<dim>           &committed,
+                            History<dim>                 &updated,
+                            double                       *stored_energy,
+                            double      *frictional_dissipation,
+                            const double held_damage) const
     {
       std::array<double, dim> jump_array, traction_array;
       for (unsigned int d = 0; d < dim; ++d)

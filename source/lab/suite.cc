@@ -346,20 +346,14 @@ namespace grainczm
           curve.tensile_cracks.push_back(t);
           curve.shear_cracks.push_back(sh);
           double all = 0;
-          for (const char *state : {"points_intact",
-                                    "points_softening_tensile",
-                                    "points_softening_shear",
-                                    "points_softening_mixed",
-                                    "points_broken_tensile",
-                                    "points_broken_shear",
-                                    "points_broken_mixed"})
-            all += row[column(state)];
+          for (unsigned int state = 0; state < CohesiveLaw::n_crack_states;
+               ++state)
+            all += row[column(C::points_in(static_cast<State>(state)))];
           curve.n_points = all;
           curve.final_crack_length.clear();
-          for (const char *mode : {"tensile", "shear", "mixed"})
+          for (const char *mode : C::crack_modes)
             {
-              const int c =
-                optional_column(std::string("crack_length_") + mode + "_m");
+              const int c = optional_column(C::crack_length(mode));
               if (c >= 0)
                 curve.final_crack_length.push_back(row[c]);
             }

@@ -18,6 +18,7 @@
 #include <grainczm/geometry/grain_structure.h>
 #include <grainczm/materials/material_library.h>
 #include <grainczm/model/grain_model.h>
+#include <grainczm/model/interface_kinematics.h>
 
 #include <Epetra_CrsMatrix.h>
 #include <Epetra_Map.h>
@@ -497,133 +498,21 @@ namespace grainczm
       trial_dissipation_local = 0.;
       trial_release_local     = 0.;
       trial_relaxation_local  = 0.;
-      const bool relaxing     = relaxation_factor > 0;
-      double    *v_force      = nullptr;
+      const bool relaxing =
+        point_integration && point_integration->dashpot_factor() > 0;
+      double *v_force = nullptr;
       if (relaxing)
         {
+          if (relaxation_force.size() == 0)
+            {
+              relaxation_force.reinit(external_force);
+              relaxation_ghost.reinit(force_ghost);
+            }
           relaxation_ghost.trilinos_vector().PutScalar(0.);
           v_force = relaxation_ghost.trilinos_vector()[0];
         }
 
-      // Interfaces: the law at every point this process evaluates, the jump
-      // in the local frame.
-      constexpr unsigned int max_dofs =
-        2 * dim * InterfacePoint<dim>::max_pairs;
-      FullMatrix<double>                   point_matrix;
-      std::vector<types::global_dof_index> local;
-      // The far side's entries of u and of the forces: fetched a few points
-      // ahead, since the two grains of a pair are numbered apart and these
-      // reads otherwise wait on memory (doc/performance.md).
-      // Only the points this process evaluates are visited: every process
-      // holds all of them, and touching the others costs memory traffic.
-      constexpr std::size_t prefetch_distance = 8;
-      const std::size_t     n_owned           = owned_points.size();
-      for (std::size_t index = 0; index < n_owned; ++index)
-        {
-          auto &point = points[owned_points[index]];
-          if (index + prefetch_distance < n_owned)
-            {
-              const auto &ahead =
-                points[owned_points[index + prefetch_distance]];
-              __builtin_prefetch(v_local + ahead.ghost_a[0][0]);
-              __builtin_prefetch(f_local + ahead.ghost_a[0][0], 1);
-              __builtin_prefetch(v_local + ahead.ghost_b[0][0]);
-              __builtin_prefetch(f_local + ahead.ghost_b[0][0], 1);
-            }
-          Tensor<1, dim> global_jump;
-          for (unsigned int k = 0; k < point.n_pairs; ++k)
-            for (unsigned int c = 0; c < dim; ++c)
-              global_jump[c] += point.shape[k] * (v_local[point.ghost_b[k][c]] -
-                                                  v_local[point.ghost_a[k][c]]);
-          const Tensor<1, dim> jump = point.rotation * global_jump;
-          const double held_damage  = held_damage_of(owned_points[index]);
-          // The tangent only when it is assembled: traction() is several
-          // times cheaper than evaluate() (line-search residuals).
-          CohesiveLaw::Response<dim> response;
-          if (with_tangent)
-            response =
-              laws[point.law].evaluate(jump, point.committed, held_damage);
-          else
-            response.traction =
-              laws[point.law].traction(jump,
-                                       point.committed,
-                                       response.history,
-                                       &response.stored_energy,
-                                       &response.frictional_dissipation,
-                                       held_damage);
-          const Tensor<1, dim> release_gradient =
-            book_trial_state(point, jump, response, with_tangent);
-          const Tensor<1, dim> release_force =
-            point.weight * transpose(point.rotation) * release_gradient;
-          Tensor<1, dim> force =
-            point.weight * transpose(point.rotation) * response.traction;
-          // Relaxation: the dashpot beside the law (not part of the point's
-          // traction, work or energies, which stay the law's).
-          Tensor<1, dim> dashpot_stiffness, dashpot_force;
-          if (relaxing)
-            {
-              const auto          &properties = laws[point.law].properties();
-              const Tensor<1, dim> moved      = jump - point.committed_jump;
-              Tensor<1, dim>       traction;
-              for (unsigned int c = 0; c < dim; ++c)
-                {
-                  dashpot_stiffness[c] =
-                    relaxation_factor * (c == 0 ? properties.normal_stiffness :
-                                                  properties.shear_stiffness);
-                  traction[c] = dashpot_stiffness[c] * moved[c];
-                }
-              const unsigned int id = owned_points[index];
-              trial_dashpot[id]     = traction;
-              trial_relaxation_local +=
-                point.weight * 0.5 *
-                ((committed_dashpot[id] + traction) * moved);
-              dashpot_force =
-                point.weight * transpose(point.rotation) * traction;
-              force += dashpot_force;
-            }
-          // Local DoF order: for each pair k, dim DoFs of a then dim of b;
-          // sign -1 on a, +1 on b (the jump is b - a).
-          const unsigned int n = 2 * dim * point.n_pairs;
-          local.resize(n);
-          std::array<double, max_dofs> factor{};
-          for (unsigned int k = 0; k < point.n_pairs; ++k)
-            for (unsigned int side = 0; side < 2; ++side)
-              for (unsigned int c = 0; c < dim; ++c)
-                {
-                  const unsigned int i = (2 * k + side) * dim + c;
-                  local[i] =
-                    side == 0 ? point.dofs_a[k][c] : point.dofs_b[k][c];
-                  factor[i] = (side == 0 ? -1. : 1.) * point.shape[k];
-                  f_local[side == 0 ? point.ghost_a[k][c] :
-                                      point.ghost_b[k][c]] +=
-                    factor[i] * force[c];
-                  if (with_tangent)
-                    g_local[side == 0 ? point.ghost_a[k][c] :
-                                        point.ghost_b[k][c]] +=
-                      factor[i] * release_force[c];
-                  if (relaxing)
-                    v_force[side == 0 ? point.ghost_a[k][c] :
-                                        point.ghost_b[k][c]] +=
-                      factor[i] * dashpot_force[c];
-                }
-          if (with_tangent)
-            {
-              Tensor<2, dim> local_tangent = response.tangent;
-              for (unsigned int c = 0; c < dim; ++c)
-                local_tangent[c][c] += dashpot_stiffness[c];
-              const Tensor<2, dim> k = point.weight *
-                                       transpose(point.rotation) *
-                                       local_tangent * point.rotation;
-              point_matrix.reinit(n, n);
-              for (unsigned int i = 0; i < n; ++i)
-                for (unsigned int j = 0; j < n; ++j)
-                  point_matrix(i, j) =
-                    factor[i] * factor[j] * k[i % dim][j % dim];
-              system_matrix.add(local, point_matrix);
-            }
-          if (commit_while_assembling) // as commit() does, point by point
-            commit_point(point);
-        }
+      assemble_interfaces(v_local, f_local, g_local, v_force, with_tangent);
 
       if (with_tangent)
         {
@@ -631,82 +520,7 @@ namespace grainczm
           if (has_force_loads)
             platen_load_vector += free_load_rate;
         }
-      // Platens: node-to-plane penalty contact with Coulomb friction; the
-      // contact force F on a node enters as internal force -F.
-      active_platen_springs.clear();
-      const Epetra_BlockMap &owned_map  = rhs.trilinos_vector().Map();
-      const auto             add_spring = [&](const types::global_dof_index dof,
-                                  const double                  k,
-                                  const double                  platen) {
-        if (!is_prescribed[dof])
-          active_platen_springs.push_back(
-            {static_cast<unsigned int>(owned_map.LID(static_cast<int>(dof))),
-             k,
-             platen});
-      };
-      for (auto &node : contact_nodes)
-        {
-          if (!node.owned)
-            continue;
-          // Penetration from the displacement and the reference gap, not from
-          // absolute positions: y0 + u_y would lose u_y's last digits.
-          const double gap = node.top ? (top_y - node.y0) - current_shortening :
-                                        node.y0 - bottom_y;
-          const double u_x = v_local[node.ghost_x], u_y = v_local[node.ghost_y];
-          const double penetration = (node.top ? u_y : -u_y) - gap;
-          const double k           = contact_stiffness * node.weight;
-          node.normal_force        = 0.;
-          node.trial_anchor        = u_x;
-          node.touching            = false;
-          node.sticking            = false;
-          node.friction_coupling   = 0.;
-          if (penetration < 0)
-            continue; // open: no force, the friction spring follows the node
-          node.touching = true;
-          // The top platen's shortening deepens the penetration one for one.
-          add_spring(node.dof_y, k, node.top ? k : 0.);
-          node.normal_force        = k * penetration;
-          const double normal_sign = node.top ? -1. : 1.; // F_y direction
-          f_local[node.ghost_y] -= normal_sign * node.normal_force;
-          const double slip_trial = u_x - node.committed_anchor;
-          double       tangential = -k * slip_trial;
-          const double limit   = parameters.platen_friction * node.normal_force;
-          const bool   sliding = std::abs(tangential) > limit;
-          if (sliding)
-            tangential = (tangential > 0 ? limit : -limit);
-          node.trial_anchor =
-            sliding ? u_x + tangential / k : node.committed_anchor;
-          node.sticking = !sliding;
-          if (!sliding)
-            add_spring(node.dof_x, k, 0.);
-          f_local[node.ghost_x] -= tangential;
-          if (with_tangent && node.top)
-            {
-              // The top platen's shortening deepens the penetration one for
-              // one: d(rhs_y)/ds = -k, and a sliding node's friction grows
-              // with the normal force.
-              platen_load_vector(node.dof_y) += -k;
-              if (sliding)
-                platen_load_vector(node.dof_x) +=
-                  (tangential > 0 ? 1. : -1.) * parameters.platen_friction * k;
-            }
-          if (with_tangent)
-            {
-              // d(penetration)/d(u_y) = +1 on top, -1 at the bottom.
-              const double dp = node.top ? 1. : -1.;
-              system_matrix.add(node.dof_y, node.dof_y, k);
-              if (!sliding)
-                system_matrix.add(node.dof_x, node.dof_x, k);
-              else
-                {
-                  node.friction_coupling = -(tangential > 0 ? 1. : -1.) *
-                                           parameters.platen_friction * k * dp;
-                  system_matrix.add(node.dof_x,
-                                    node.dof_y,
-                                    node.friction_coupling);
-                }
-            }
-        }
+      assemble_platen_contact(v_local, f_local, with_tangent);
       // The reverse of the ghost import, adding the owned entries too.
       {
         const int error =
@@ -787,6 +601,216 @@ namespace grainczm
         {
           system_matrix.compress(VectorOperation::add);
           eliminate_prescribed_rows_and_columns();
+        }
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::assemble_interfaces(const double *v_local,
+                                         double       *f_local,
+                                         double       *g_local,
+                                         double       *v_force,
+                                         const bool    with_tangent)
+    {
+      const bool relaxing = v_force != nullptr;
+      // Interfaces: the law at every point this process evaluates, the jump
+      // in the local frame.
+      constexpr unsigned int max_dofs =
+        2 * dim * InterfacePoint<dim>::max_pairs;
+      FullMatrix<double>                   point_matrix;
+      std::vector<types::global_dof_index> local;
+      // The far side's entries of u and of the forces: fetched a few points
+      // ahead, since the two grains of a pair are numbered apart and these
+      // reads otherwise wait on memory (doc/performance.md).
+      // Only the points this process evaluates are visited: every process
+      // holds all of them, and touching the others costs memory traffic.
+      constexpr std::size_t prefetch_distance = 8;
+      const std::size_t     n_owned           = owned_points.size();
+      for (std::size_t index = 0; index < n_owned; ++index)
+        {
+          auto &point = points[owned_points[index]];
+          if (index + prefetch_distance < n_owned)
+            {
+              const auto &ahead =
+                points[owned_points[index + prefetch_distance]];
+              __builtin_prefetch(v_local + ahead.ghost_a[0][0]);
+              __builtin_prefetch(f_local + ahead.ghost_a[0][0], 1);
+              __builtin_prefetch(v_local + ahead.ghost_b[0][0]);
+              __builtin_prefetch(f_local + ahead.ghost_b[0][0], 1);
+            }
+          const Tensor<1, dim> jump = local_jump(point, v_local);
+          const double held_damage  = held_damage_of(owned_points[index]);
+          // The tangent only when it is assembled: traction() is several
+          // times cheaper than evaluate() (line-search residuals).
+          CohesiveLaw::Response<dim> response;
+          const auto                &law = laws[point.law];
+          if (with_tangent)
+            response = held_damage < 0 ?
+                         law.evaluate(jump, point.committed) :
+                         law.evaluate_with_held_damage(jump,
+                                                       point.committed,
+                                                       held_damage);
+          else
+            response.traction =
+              held_damage < 0 ?
+                law.traction(jump,
+                             point.committed,
+                             response.history,
+                             &response.stored_energy,
+                             &response.frictional_dissipation) :
+                law.traction_with_held_damage(jump,
+                                              point.committed,
+                                              response.history,
+                                              &response.stored_energy,
+                                              &response.frictional_dissipation,
+                                              held_damage);
+          const Tensor<1, dim> release_gradient =
+            book_trial_state(point, jump, response, with_tangent);
+          const Tensor<1, dim> release_force =
+            global_force(point, release_gradient);
+          Tensor<1, dim> force = global_force(point, response.traction);
+          // Relaxation: the dashpot beside the law (not part of the point's
+          // traction, work or energies, which stay the law's).
+          Tensor<1, dim> dashpot_stiffness, dashpot_force;
+          if (relaxing)
+            {
+              Tensor<1, dim> traction;
+              const double   work_sum =
+                point_integration->trial_dashpot(owned_points[index],
+                                                 law.properties(),
+                                                 jump - point.committed_jump,
+                                                 dashpot_stiffness,
+                                                 traction);
+              trial_relaxation_local += point.weight * 0.5 * work_sum;
+              dashpot_force = global_force(point, traction);
+              force += dashpot_force;
+            }
+          // Local DoF order: for each pair k, dim DoFs of a then dim of b;
+          // sign -1 on a, +1 on b (the jump is b - a).
+          const unsigned int n = 2 * dim * point.n_pairs;
+          local.resize(n);
+          std::array<double, max_dofs> factor{};
+          for (unsigned int k = 0; k < point.n_pairs; ++k)
+            for (unsigned int side = 0; side < 2; ++side)
+              for (unsigned int c = 0; c < dim; ++c)
+                {
+                  const unsigned int i = (2 * k + side) * dim + c;
+                  local[i] =
+                    side == 0 ? point.dofs_a[k][c] : point.dofs_b[k][c];
+                  factor[i] = (side == 0 ? -1. : 1.) * point.shape[k];
+                  f_local[side == 0 ? point.ghost_a[k][c] :
+                                      point.ghost_b[k][c]] +=
+                    factor[i] * force[c];
+                  if (with_tangent)
+                    g_local[side == 0 ? point.ghost_a[k][c] :
+                                        point.ghost_b[k][c]] +=
+                      factor[i] * release_force[c];
+                  if (relaxing)
+                    v_force[side == 0 ? point.ghost_a[k][c] :
+                                        point.ghost_b[k][c]] +=
+                      factor[i] * dashpot_force[c];
+                }
+          if (with_tangent)
+            {
+              Tensor<2, dim> local_tangent = response.tangent;
+              for (unsigned int c = 0; c < dim; ++c)
+                local_tangent[c][c] += dashpot_stiffness[c];
+              const Tensor<2, dim> k = point.weight *
+                                       transpose(point.rotation) *
+                                       local_tangent * point.rotation;
+              point_matrix.reinit(n, n);
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int j = 0; j < n; ++j)
+                  point_matrix(i, j) =
+                    factor[i] * factor[j] * k[i % dim][j % dim];
+              system_matrix.add(local, point_matrix);
+            }
+          if (commit_while_assembling) // as commit() does, point by point
+            commit_point(point);
+        }
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::assemble_platen_contact(const double *v_local,
+                                             double       *f_local,
+                                             const bool    with_tangent)
+    {
+      // Platens: node-to-plane penalty contact with Coulomb friction; the
+      // contact force F on a node enters as internal force -F.
+      active_platen_springs.clear();
+      const Epetra_BlockMap &owned_map  = rhs.trilinos_vector().Map();
+      const auto             add_spring = [&](const types::global_dof_index dof,
+                                  const double                  k,
+                                  const double                  platen) {
+        if (!is_prescribed[dof])
+          active_platen_springs.push_back(
+            {static_cast<unsigned int>(owned_map.LID(static_cast<int>(dof))),
+             k,
+             platen});
+      };
+      for (auto &node : contact_nodes)
+        {
+          if (!node.owned)
+            continue;
+          // Penetration from the displacement and the reference gap, not from
+          // absolute positions: y0 + u_y would lose u_y's last digits.
+          const double gap = node.top ? (top_y - node.y0) - current_shortening :
+                                        node.y0 - bottom_y;
+          const double u_x = v_local[node.ghost_x], u_y = v_local[node.ghost_y];
+          const double penetration = (node.top ? u_y : -u_y) - gap;
+          const double k           = contact_stiffness * node.weight;
+          node.normal_force        = 0.;
+          node.trial_anchor        = u_x;
+          node.touching            = false;
+          node.sticking            = false;
+          node.friction_coupling   = 0.;
+          if (penetration < 0)
+            continue; // open: no force, the friction spring follows the node
+          node.touching = true;
+          // The top platen's shortening deepens the penetration one for one.
+          add_spring(node.dof_y, k, node.top ? k : 0.);
+          node.normal_force        = k * penetration;
+          const double normal_sign = node.top ? -1. : 1.; // F_y direction
+          f_local[node.ghost_y] -= normal_sign * node.normal_force;
+          const double slip_trial = u_x - node.committed_anchor;
+          double       tangential = -k * slip_trial;
+          const double limit   = parameters.platen_friction * node.normal_force;
+          const bool   sliding = std::abs(tangential) > limit;
+          if (sliding)
+            tangential = (tangential > 0 ? limit : -limit);
+          node.trial_anchor =
+            sliding ? u_x + tangential / k : node.committed_anchor;
+          node.sticking = !sliding;
+          if (!sliding)
+            add_spring(node.dof_x, k, 0.);
+          f_local[node.ghost_x] -= tangential;
+          if (with_tangent && node.top)
+            {
+              // The top platen's shortening deepens the penetration one for
+              // one: d(rhs_y)/ds = -k, and a sliding node's friction grows
+              // with the normal force.
+              platen_load_vector(node.dof_y) += -k;
+              if (sliding)
+                platen_load_vector(node.dof_x) +=
+                  (tangential > 0 ? 1. : -1.) * parameters.platen_friction * k;
+            }
+          if (with_tangent)
+            {
+              // d(penetration)/d(u_y) = +1 on top, -1 at the bottom.
+              const double dp = node.top ? 1. : -1.;
+              system_matrix.add(node.dof_y, node.dof_y, k);
+              if (!sliding)
+                system_matrix.add(node.dof_x, node.dof_x, k);
+              else
+                {
+                  node.friction_coupling = -(tangential > 0 ? 1. : -1.) *
+                                           parameters.platen_friction * k * dp;
+                  system_matrix.add(node.dof_x,
+                                    node.dof_y,
+                                    node.friction_coupling);
+                }
+            }
         }
     }
 
@@ -913,13 +937,12 @@ namespace grainczm
 
     template <int dim>
     void
-    GrainModel<dim>::extrapolate_damage(const double ratio)
+    GrainModel<dim>::set_point_integration(PointIntegration<dim> *integration)
     {
-      Assert(!use_node_blocks,
-             ExcMessage("IMPL-EX keeps the mesh order of the points."));
-      damage_extrapolation_ratio = ratio;
-      if (ratio >= 0)
-        damage_increments.resize(points.size(), 0.);
+      Assert(!use_node_blocks || integration == nullptr,
+             ExcMessage("A point integration keeps the mesh order of the "
+                        "points."));
+      point_integration = integration;
     }
 
     template <int dim>
@@ -1006,36 +1029,16 @@ namespace grainczm
     double
     GrainModel<dim>::held_damage_of(const unsigned int index) const
     {
-      if (damage_extrapolation_ratio < 0)
-        return -1.;
-      return points[index].committed.max_damage +
-             damage_extrapolation_ratio * damage_increments[index];
-    }
-
-    template <int dim>
-    void
-    GrainModel<dim>::set_relaxation_factor(const double factor)
-    {
-      AssertThrow(factor >= 0, ExcMessage("A relaxation factor is >= 0."));
-      relaxation_factor = factor;
-      if (factor > 0 && relaxation_force.size() == 0)
-        {
-          relaxation_force.reinit(external_force);
-          relaxation_ghost.reinit(force_ghost);
-          // (A state read from a checkpoint brings its dashpots along.)
-          if (committed_dashpot.size() != points.size())
-            {
-              committed_dashpot.assign(points.size(), Tensor<1, dim>());
-              trial_dashpot = committed_dashpot;
-            }
-        }
+      return point_integration ?
+               point_integration->held_damage(index, points[index]) :
+               -1.;
     }
 
     template <int dim>
     double
     GrainModel<dim>::relaxation_imbalance() const
     {
-      if (relaxation_factor == 0.)
+      if (!point_integration || point_integration->dashpot_factor() == 0.)
         return 0.;
       return relaxation_force.l2_norm() / force_scale();
     }
@@ -1051,14 +1054,9 @@ namespace grainczm
     void
     GrainModel<dim>::commit()
     {
-      if (damage_extrapolation_ratio >= 0) // IMPL-EX: the next extrapolation
+      if (point_integration)
         for (const unsigned int index : owned_points)
-          damage_increments[index] =
-            points[index].trial.max_damage - points[index].committed.max_damage;
-      if (!committed_dashpot.empty()) // relaxation: the dashpots' tractions
-        for (const unsigned int index : owned_points)
-          committed_dashpot[index] =
-            relaxation_factor > 0 ? trial_dashpot[index] : Tensor<1, dim>();
+          point_integration->commit_point(index, points[index]);
       for (auto &point : points)
         if (point.owned)
           commit_point(point);

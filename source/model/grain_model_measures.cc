@@ -212,45 +212,10 @@ namespace grainczm
     }
 
     template <int dim>
-    std::pair<double, double>
-    GrainModel<dim>::gauge_strains(const VectorType &u) const
+    Point<dim>
+    GrainModel<dim>::specimen_centre() const
     {
-      if (!has_platens())
-        return {0., 0.}; // a lab specimen's gauges
-      const double x_c         = 0.5 * (left_x + right_x),
-                   y_c         = 0.5 * (bottom_y + top_y);
-      const double half_width  = 0.25 * specimen_width,
-                   half_height = 0.25 * specimen_height;
-      if (gauges.empty())
-        for (const Point<dim> &p : {Point<dim>(x_c, y_c - half_height),
-                                    Point<dim>(x_c, y_c + half_height),
-                                    Point<dim>(x_c - half_width, y_c),
-                                    Point<dim>(x_c + half_width, y_c)})
-          {
-            const auto found =
-              GridTools::find_active_cell_around_point(*mapping,
-                                                       dof_handler,
-                                                       p);
-            gauges.emplace_back(found.first, found.second);
-          }
-      const VectorType     &v = ghosted(u);
-      std::array<double, 4> value{};
-      for (unsigned int g = 0; g < 4; ++g)
-        if (gauges[g].first->is_locally_owned())
-          {
-            // The owner evaluates, the others add zero.
-            const Quadrature<dim> quadrature(gauges[g].second);
-            FEValues<dim> fe_values(*mapping, *fe, quadrature, update_values);
-            fe_values.reinit(gauges[g].first);
-            std::vector<Tensor<1, dim>> displacement(1);
-            fe_values[FEValuesExtractors::Vector(0)].get_function_values(
-              v, displacement);
-            value[g] = displacement[0][g < 2 ? 1 : 0];
-          }
-      for (auto &x : value)
-        x = sum(x);
-      return {-(value[1] - value[0]) / (2 * half_height),
-              (value[3] - value[2]) / (2 * half_width)};
+      return Point<dim>(0.5 * (left_x + right_x), 0.5 * (bottom_y + top_y));
     }
 
     template <int dim>
@@ -308,52 +273,6 @@ namespace grainczm
       return sum(width);
     }
 
-    template <int dim>
-    std::array<unsigned int, CohesiveLaw::n_crack_states>
-    GrainModel<dim>::crack_state_counts() const
-    {
-      std::array<unsigned int, CohesiveLaw::n_crack_states> counts{};
-      for (const auto &point : points)
-        if (point.owned)
-          ++counts[static_cast<unsigned int>(point.committed.crack_state())];
-      for (auto &count : counts)
-        count = Utilities::MPI::sum(count, communicator);
-      return counts;
-    }
-
-    template <int dim>
-    std::array<double, 3>
-    GrainModel<dim>::crack_length_by_mode() const
-    {
-      // Crack states come in threes (tensile, shear, mixed), softening
-      // then broken.
-      std::array<double, 3> length{};
-      for (const auto &point : points)
-        if (point.owned)
-          {
-            const auto state =
-              static_cast<unsigned int>(point.committed.crack_state());
-            if (state > 0)
-              length[(state - 1) % 3] += point.weight;
-          }
-      for (auto &l : length)
-        l = sum(l);
-      return length;
-    }
-
-    template <int dim>
-    std::vector<unsigned int>
-    GrainModel<dim>::cracked_points_by_type() const
-    {
-      std::vector<unsigned int> counts(laws.size(), 0);
-      for (const auto &point : points)
-        if (point.owned && point.committed.max_damage > 0)
-          ++counts[point.law];
-      for (auto &count : counts)
-        count = Utilities::MPI::sum(count, communicator);
-      return counts;
-    }
-
     // The members defined here only (the class is instantiated in
     // grain_model.cc).
     template VectorType
@@ -376,8 +295,8 @@ namespace grainczm
     GrainModel<2>::interface_work() const;
     template SymmetricTensor<2, 2>
     GrainModel<2>::stress_at(const VectorType &u, const Point<2> &p) const;
-    template std::pair<double, double>
-    GrainModel<2>::gauge_strains(const VectorType &u) const;
+    template Point<2>
+    GrainModel<2>::specimen_centre() const;
     template void
     GrainModel<2>::cell_stresses(const VectorType &u,
                                  Vector<double>   &xx,
@@ -385,11 +304,5 @@ namespace grainczm
                                  Vector<double>   &xy) const;
     template double
     GrainModel<2>::top_contact_width() const;
-    template std::array<unsigned int, CohesiveLaw::n_crack_states>
-    GrainModel<2>::crack_state_counts() const;
-    template std::array<double, 3>
-    GrainModel<2>::crack_length_by_mode() const;
-    template std::vector<unsigned int>
-    GrainModel<2>::cracked_points_by_type() const;
   } // namespace Model
 } // namespace grainczm

@@ -128,12 +128,7 @@ namespace grainczm
       archive &current_shortening;
       archive &trial_dissipation_local;
       archive &trial_release_local;
-      // IMPL-EX and relaxation state (empty or zero in explicit runs).
-      archive &damage_extrapolation_ratio;
-      archive &damage_increments;
-      archive &relaxation_factor;
-      archive &committed_dashpot;
-      archive &trial_dashpot;
+      // (The IMPL-EX and relaxation state is the implicit solver's.)
       archive &trial_relaxation_local;
     }
 
@@ -167,10 +162,8 @@ namespace grainczm
                            "corrupt: " +
                            error.what() + ").");
         }
-      // The platen's prescribed values follow the restored position; the
-      // dashpots of a relaxation in progress get their force vectors.
+      // The platen's prescribed values follow the restored position.
       set_platen_shortening(current_shortening);
-      set_relaxation_factor(relaxation_factor);
     }
 
     // The members defined here only (the class is instantiated in

@@ -14,12 +14,12 @@
 #include <grainczm/output/checkpoint.h>
 #include <grainczm/output/snapshots.h>
 #include <grainczm/output/statistics_table.h>
+#include <grainczm/postprocess/postprocessor.h>
 #include <grainczm/run/driver.h>
 #include <grainczm/run/interruption.h>
 #include <grainczm/run/log.h>
 #include <grainczm/run/parameters.h>
 #include <grainczm/run/resume.h>
-#include <grainczm/run/statistics_columns.h>
 #include <grainczm/solvers/stepper.h>
 
 #include <algorithm>
@@ -78,38 +78,6 @@ namespace grainczm
         return file;
       }
 
-      /// The columns every run writes, before its solver's own.
-      std::vector<std::string>
-      common_columns(const Materials::MaterialLibrary &materials)
-      {
-        namespace C                      = Columns;
-        std::vector<std::string> columns = {C::step,
-                                            C::platen_displacement,
-                                            C::axial_stress,
-                                            C::axial_strain,
-                                            C::lateral_strain,
-                                            C::volumetric_strain,
-                                            "top_reaction_N_per_m",
-                                            "bottom_reaction_N_per_m",
-                                            C::load,
-                                            "external_work_J_per_m",
-                                            "grain_energy_J_per_m",
-                                            "interface_work_J_per_m",
-                                            "elastic_energy_J_per_m",
-                                            "dissipated_energy_J_per_m"};
-        for (unsigned int s = 0; s < CohesiveLaw::n_crack_states; ++s)
-          columns.push_back(
-            C::points_in(static_cast<CohesiveLaw::CrackState>(s)));
-        columns.push_back(C::gauge_axial_strain);
-        columns.push_back(C::gauge_lateral_strain);
-        for (const char *mode : {"tensile", "shear", "mixed"})
-          columns.push_back(std::string("crack_length_") + mode + "_m");
-        for (unsigned int type = 1; type <= materials.n_interface_types();
-             ++type)
-          columns.push_back(C::cracked_points_of_type(type));
-        return columns;
-      }
-
       /**
        * The end of a step's log line: the wall time so far (what a step
        * costs; the table stays deterministic), the cracked interface
@@ -124,7 +92,7 @@ namespace grainczm
                const double                wall_time,
                const double                session_time)
       {
-        const auto   counts    = model.crack_state_counts();
+        const auto   counts    = Postprocess::crack_state_counts(model);
         unsigned int softening = 0, broken = 0;
         for (unsigned int s = 1; s < counts.size(); ++s)
           (s < 4 ? softening : broken) += counts[s];
@@ -195,43 +163,6 @@ namespace grainczm
         return stepper.fault(outcome);
       }
 
-      /// The values of common_columns() in the committed state @p u.
-      std::vector<double>
-      common_row(const Model::GrainModel<2> &model,
-                 const double                thickness,
-                 const unsigned int          step,
-                 const double                displacement,
-                 const Model::VectorType    &u)
-      {
-        const double        force   = model.top_reaction();
-        const double        axial   = displacement / model.height();
-        const double        lateral = model.lateral_strain(u);
-        std::vector<double> row     = {static_cast<double>(step),
-                                       displacement,
-                                       force / model.width(),
-                                       axial,
-                                       lateral,
-                                       axial - lateral,
-                                       force,
-                                       model.bottom_reaction(),
-                                       force * thickness,
-                                       model.external_work(),
-                                       model.grain_energy(u),
-                                       model.interface_work(),
-                                       model.grain_energy(u) +
-                                         model.interface_elastic_energy(),
-                                       model.dissipated_energy()};
-        for (const unsigned int count : model.crack_state_counts())
-          row.push_back(count);
-        const auto [gauge_axial, gauge_lateral] = model.gauge_strains(u);
-        row.push_back(gauge_axial);
-        row.push_back(gauge_lateral);
-        for (const double length : model.crack_length_by_mode())
-          row.push_back(length);
-        for (const unsigned int count : model.cracked_points_by_type())
-          row.push_back(count);
-        return row;
-      }
     } // namespace
 
     void
@@ -299,7 +230,13 @@ namespace grainczm
 
       const std::unique_ptr<Solvers::Stepper> stepper =
         solver_entry.create(model, prm, run.loading());
-      std::vector<std::string> columns = common_columns(materials);
+      // The postprocessors' columns, then the solver's.
+      const auto postprocessors =
+        Postprocess::make_postprocessors(materials, model_parameters.thickness);
+      std::vector<std::string> columns;
+      for (const auto &postprocessor : postprocessors)
+        for (const auto &name : postprocessor->columns())
+          columns.push_back(name);
       for (const auto &name : stepper->columns())
         columns.push_back(name);
       std::optional<Output::StatisticsTable> statistics;
@@ -453,11 +390,13 @@ namespace grainczm
                   << value * model.width() * model_parameters.thickness << " N";
             return out.str();
           };
-          std::vector<double> row = common_row(model,
-                                               model_parameters.thickness,
-                                               step,
-                                               outcome.platen_displacement,
-                                               stepper->displacement());
+          std::vector<double> row;
+          for (const auto &postprocessor : postprocessors)
+            postprocessor->append_values(model,
+                                         {step,
+                                          outcome.platen_displacement,
+                                          stepper->displacement()},
+                                         row);
           row.insert(row.end(), outcome.columns.begin(), outcome.columns.end());
           // A faulty state never reaches the statistics or a checkpoint.
           if (const std::string fault =
@@ -498,7 +437,7 @@ namespace grainczm
           if (std::abs(stress) > std::abs(peak_stress))
             peak_stress = stress;
           {
-            const auto counts = model.crack_state_counts();
+            const auto counts = Postprocess::crack_state_counts(model);
             last.softening = last.broken = 0;
             for (unsigned int s = 1; s < counts.size(); ++s)
               (s < 4 ? last.softening : last.broken) += counts[s];

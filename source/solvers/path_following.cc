@@ -278,6 +278,7 @@ namespace grainczm
                                       const double       displacement_increment,
                                       const unsigned int max_cut_backs)
         : model(model)
+        , point_integration(model.n_interface_points())
         , newton_parameters(newton)
         , parameters(parameters)
         , newton(model, newton)
@@ -294,11 +295,18 @@ namespace grainczm
         , viscous_loading(parameters.viscous_loading_steps,
                           parameters.viscous_loading_imbalance)
     {
+      model.set_point_integration(&point_integration);
       if (parameters.initial_dissipation > 0)
         start_dissipation_control(parameters.initial_dissipation);
       if (parameters.constraint == Constraint::jump)
         jump_functional = model.jump_functional(parameters.controlled_curve,
                                                 parameters.controlled_opening);
+    }
+
+    template <int dim>
+    PathFollowing<dim>::~PathFollowing()
+    {
+      model.set_point_integration(nullptr);
     }
 
     template <int dim>
@@ -352,7 +360,7 @@ namespace grainczm
         // The damage grows as in the last step, scaled to this one's size
         // (at most doubled: the last step may have been a short one in
         // which a crack ran).
-        model.extrapolate_damage(
+        point_integration.hold_damage(
           extrapolation_ratio >= 0 ?
             extrapolation_ratio :
           last_load_increment != 0. && last_relaxation == 0. ?
@@ -870,7 +878,7 @@ namespace grainczm
                    softest  = 1e-6 * parameters.relaxation_factor;
       for (;;)
         {
-          model.set_relaxation_factor(relaxation_factor);
+          point_integration.set_dashpot_factor(relaxation_factor);
           trial = u;
           // A relaxation step's pseudo-time is in inverse proportion to
           // its dashpots' stiffness: the damage is extrapolated by the
@@ -909,7 +917,7 @@ namespace grainczm
             {
               notes << "relaxation: " << failure << " even with dashpots "
                     << relaxation_factor << " times the interface stiffness\n";
-              model.set_relaxation_factor(0.);
+              point_integration.set_dashpot_factor(0.);
               step.notes     = notes.str();
               step.converged = false;
               return step;
@@ -947,7 +955,7 @@ namespace grainczm
           notes << "relaxation ends: the dashpots carry " << step.imbalance
                 << " of the reactions; platen steps again\n";
           relaxation_factor = 0.;
-          model.set_relaxation_factor(0.);
+          point_integration.set_dashpot_factor(0.);
           step_fraction = parameters.minimum_step_fraction;
         }
       step.notes = notes.str();

@@ -53,6 +53,7 @@ namespace grainczm
       archive &n_accepted;
       archive &relaxation_work;
       archive &jump_target;
+      archive &point_integration;
     }
 
     template <int dim>

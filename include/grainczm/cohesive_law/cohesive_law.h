@@ -97,40 +97,66 @@ namespace grainczm
     public:
       explicit Law(const InterfaceProperties &properties);
 
-      /**
-       * Traction, tangent and updated history (implicit solvers).
-       *
-       * With @p held_damage >= 0 the damage is not integrated but held at
-       * max(held_damage, committed damage), the IMPL-EX scheme (Oliver,
-       * Huespe & Cante 2008; doc/path_following.md): the traction is the
-       * secant of that damage along the ray through the jump (the law's
-       * unloading branch, continued beyond the damage surface), except on
-       * an intact point below its peak, which keeps the pre-peak envelope.
-       * The traction then no longer softens with the jump, so Newton meets
-       * no loading/unloading switch. The history returned keeps the
-       * committed damage (only the frictional slip moves): the solver
-       * re-evaluates the converged jump without @p held_damage to update it.
-       */
+      /// Traction, tangent and updated history (implicit solvers): the
+      /// law itself, eqs. (1)-(17).
       Response<dim>
       evaluate(const dealii::Tensor<1, dim> &jump,
-               const History<dim>           &committed,
-               const double                  held_damage = -1.) const;
+               const History<dim>           &committed) const;
 
       /// Traction and updated history only (explicit solver, cheaper);
       /// the stored energy and the frictional dissipation (see Response)
-      /// where pointers are given; @p held_damage as for evaluate().
+      /// where pointers are given.
       dealii::Tensor<1, dim>
       traction(const dealii::Tensor<1, dim> &jump,
                const History<dim>           &committed,
                History<dim>                 &updated,
-               double                       *stored_energy          = nullptr,
-               double                       *frictional_dissipation = nullptr,
-               const double                  held_damage = -1.) const;
+               double                       *stored_energy = nullptr,
+               double *frictional_dissipation              = nullptr) const;
+
+      /**
+       * evaluate() with the damage not integrated but held at
+       * max(@p held_damage, committed damage): the explicit half of
+       * IMPL-EX (Oliver, Huespe & Cante 2008; doc/path_following.md). The
+       * traction is the secant of that damage along the ray through the
+       * jump (the law's unloading branch, continued beyond the damage
+       * surface), except on an intact point below its peak, which keeps
+       * the pre-peak envelope. It no longer softens with the jump, so
+       * Newton meets no loading/unloading switch. The history returned
+       * keeps the committed damage (only the frictional slip moves): the
+       * solver re-evaluates the converged jump with evaluate() or
+       * traction() to update it.
+       */
+      Response<dim>
+      evaluate_with_held_damage(const dealii::Tensor<1, dim> &jump,
+                                const History<dim>           &committed,
+                                const double held_damage) const;
+
+      /// traction() with the damage held, as evaluate_with_held_damage().
+      dealii::Tensor<1, dim>
+      traction_with_held_damage(const dealii::Tensor<1, dim> &jump,
+                                const History<dim>           &committed,
+                                History<dim>                 &updated,
+                                double                       *stored_energy,
+                                double      *frictional_dissipation,
+                                const double held_damage) const;
 
       const InterfaceProperties &
       properties() const;
 
     private:
+      /// The public evaluations; a negative @p held_damage integrates it.
+      Response<dim>
+      evaluate_held(const dealii::Tensor<1, dim> &jump,
+                    const History<dim>           &committed,
+                    const double                  held_damage) const;
+      dealii::Tensor<1, dim>
+      traction_held(const dealii::Tensor<1, dim> &jump,
+                    const History<dim>           &committed,
+                    History<dim>                 &updated,
+                    double                       *stored_energy,
+                    double                       *frictional_dissipation,
+                    const double                  held_damage) const;
+
       template <typename Number>
       void
       compute(const std::array<Number, dim> &jump,

@@ -19,6 +19,7 @@
 #include <grainczm/cohesive_law/cohesive_law.h>
 #include <grainczm/mesh/grain_mesh_reader.h>
 #include <grainczm/model/node_block_stiffness.h>
+#include <grainczm/model/point_integration.h>
 
 #include <Epetra_Import.h>
 
@@ -274,15 +275,13 @@ namespace grainczm
       commit();
 
       /**
-       * IMPL-EX (doc/path_following.md): from now on assemble() holds each
-       * interface point's damage at its committed value plus @p ratio times
-       * the increment of its last committed step (at most 1), instead of
-       * integrating it; @p ratio is the next step's size over the last
-       * one's. A negative ratio goes back to the implicit law. Only for the
+       * From now on assemble() asks @p integration at every interface point
+       * for a held damage and a dashpot, and commit() tells it; nullptr
+       * goes back to the law alone. The caller keeps it alive. Only for the
        * mesh order (not after order_for_explicit_steps()).
        */
       void
-      extrapolate_damage(const double ratio);
+      set_point_integration(PointIntegration<dim> *integration);
 
       /**
        * The implicit half of IMPL-EX, after a converged assembly and
@@ -304,21 +303,7 @@ namespace grainczm
       double
       update_damage_implicitly();
 
-      /**
-       * Relaxation (doc/path_following.md): from now on assemble() puts a
-       * dashpot beside the law at every interface point, the traction
-       * @p factor diag(k_n, k_sh) (jump - committed jump): a backward-Euler
-       * step of a viscous regularisation whose viscosity over the step's
-       * pseudo-time is @p factor times the interface's elastic stiffness.
-       * It makes the tangent positive definite where the cracks have
-       * joined into a mechanism, and its force vanishes once the jumps stop
-       * moving, so a sequence of such steps ends in a static equilibrium.
-       * 0 switches it off (collective).
-       */
-      void
-      set_relaxation_factor(const double factor);
-
-      /// After assemble() with a relaxation factor: the norm of the
+      /// After assemble() with dashpots (PointIntegration): the norm of the
       /// dashpots' force on the free DoFs over force_scale(), i.e. how far
       /// the state is from static equilibrium without them (collective).
       double
@@ -503,15 +488,9 @@ namespace grainczm
       const std::vector<std::pair<dealii::types::global_dof_index, double>> &
       prescribed_dofs() const;
 
-      /**
-       * Strains between gauge points inside the specimen, as strain gauges
-       * on a lab specimen measure them, free of the platen contact: axial
-       * (compression positive) between the points a quarter of the height
-       * above and below the centre, lateral (expansion positive) between
-       * the points a quarter of the width left and right of it. Collective.
-       */
-      std::pair<double, double>
-      gauge_strains(const VectorType &u) const;
+      /// The centre of the specimen's bounding box [m].
+      dealii::Point<dim>
+      specimen_centre() const;
 
       /// Stress in the grain at point @p p for displacement @p u [Pa].
       dealii::SymmetricTensor<2, dim>
@@ -534,20 +513,6 @@ namespace grainczm
                     dealii::Vector<double> &xx,
                     dealii::Vector<double> &yy,
                     dealii::Vector<double> &xy) const;
-
-      /// Length of interface cracked (softening or broken) in tension, in
-      /// shear and in mixed mode: the tributary lengths of its points [m].
-      std::array<double, 3>
-      crack_length_by_mode() const;
-
-      /// Cracked (damaged) interface points of each interface type
-      /// (index = type - 1).
-      std::vector<unsigned int>
-      cracked_points_by_type() const;
-
-      /// Number of interface points in each CohesiveLaw::CrackState.
-      std::array<unsigned int, CohesiveLaw::n_crack_states>
-      crack_state_counts() const;
 
       /**
        * The model's whole evolving state, for a checkpoint: every interface
@@ -586,6 +551,27 @@ namespace grainczm
       /// Replaces the prescribed rows and columns by those of an identity.
       void
       eliminate_prescribed_rows_and_columns();
+      /**
+       * assemble()'s kernel over the interface points this process
+       * evaluates: for each, the jump (interface_kinematics.h), the law's
+       * response (with the point integration's held damage and dashpot),
+       * its trial state booked, and its forces scattered into @p f_local,
+       * its energy release gradient into @p g_local (with the tangent) and
+       * its dashpot's force into @p v_force (if not nullptr), all in the
+       * ghosted layout of @p v_local; its tangent into system_matrix.
+       */
+      void
+      assemble_interfaces(const double *v_local,
+                          double       *f_local,
+                          double       *g_local,
+                          double       *v_force,
+                          const bool    with_tangent);
+      /// assemble()'s platen contact: the penalty springs with Coulomb
+      /// friction at the contact nodes, into @p f_local and system_matrix.
+      void
+      assemble_platen_contact(const double *v_local,
+                              double       *f_local,
+                              const bool    with_tangent);
       /// Sum over all processes.
       double
       sum(const double local) const;
@@ -659,13 +645,10 @@ namespace grainczm
                        const CohesiveLaw::Response<dim> &response,
                        const bool                        with_tangent,
                        const double                     *path_work = nullptr);
-      /// IMPL-EX: the ratio of extrapolate_damage() (negative: off), and the
-      /// damage increment of each point's last committed step (mesh order).
-      double              damage_extrapolation_ratio = -1.;
-      std::vector<double> damage_increments;
-      /// IMPL-EX: the damage point @p index is held at in a step, its
-      /// committed damage plus the extrapolated increment (the law caps it
-      /// at 1); -1 when the damage is not held.
+      /// What the solver adds to the law at each point (nullptr: nothing).
+      PointIntegration<dim> *point_integration = nullptr;
+      /// The damage point @p index is held at in a step, or -1: the law
+      /// integrates it.
       double
       held_damage_of(const unsigned int index) const;
 
@@ -691,15 +674,10 @@ namespace grainczm
              committed_load_lambda = 0., committed_load_dot = 0.,
              trial_load_dot          = 0.;
       double trial_dissipation_local = 0., trial_release_local = 0.;
-      /// Relaxation: the dashpots' factor (0: off), their force (owned and
-      /// ghosted layout), their traction at each point (committed and
-      /// trial; kept apart from InterfacePoint, whose size the explicit
-      /// step's memory traffic feels) and their dissipation in the trial
-      /// step (local).
-      double                              relaxation_factor = 0.;
-      VectorType                          relaxation_force, relaxation_ghost;
-      std::vector<dealii::Tensor<1, dim>> committed_dashpot, trial_dashpot;
-      double                              trial_relaxation_local = 0.;
+      /// Relaxation: the dashpots' force (owned and ghosted layout) and
+      /// their dissipation in the trial step (local).
+      VectorType relaxation_force, relaxation_ghost;
+      double     trial_relaxation_local = 0.;
       /// Built once: deal.II's vector assignment would build one per import.
       std::unique_ptr<Epetra_Import>     ghost_importer;
       std::vector<CohesiveLaw::Law<dim>> laws;
@@ -718,11 +696,6 @@ namespace grainczm
       double boundary_work; ///< this process's share [J/m]
       double trial_confinement_work, committed_confinement_work;
       double current_shortening;
-      /// The gauge points' cells and reference coordinates, found once.
-      mutable std::vector<
-        std::pair<typename dealii::DoFHandler<dim>::active_cell_iterator,
-                  dealii::Point<dim>>>
-        gauges;
     };
   } // namespace Model
 } // namespace grainczm

@@ -4,6 +4,7 @@
 #include <grainczm/cohesive_law/cohesive_law.h>
 
 #include <algorithm>
+#include <array>
 #include <string>
 
 namespace grainczm
@@ -12,9 +13,9 @@ namespace grainczm
   {
     /**
      * The names of the statistics columns every run writes (before its
-     * solver's own), for the run driver that writes them and for whoever
-     * reads statistics.csv back (Lab::read_curve), so that the two cannot
-     * drift apart.
+     * solver's own), for the postprocessors that write them and for
+     * whoever reads statistics.csv back (Lab::read_curve), so that the two
+     * cannot drift apart.
      */
     namespace Columns
     {
@@ -31,6 +32,25 @@ namespace grainczm
       inline constexpr const char *load = "load_N";
       inline constexpr const char *gauge_lateral_strain =
         "gauge_lateral_strain";
+      inline constexpr const char *top_reaction    = "top_reaction_N_per_m";
+      inline constexpr const char *bottom_reaction = "bottom_reaction_N_per_m";
+      inline constexpr const char *external_work   = "external_work_J_per_m";
+      inline constexpr const char *grain_energy    = "grain_energy_J_per_m";
+      inline constexpr const char *interface_work  = "interface_work_J_per_m";
+      inline constexpr const char *elastic_energy  = "elastic_energy_J_per_m";
+      inline constexpr const char *dissipated_energy =
+        "dissipated_energy_J_per_m";
+
+      /// The modes of the crack-length columns.
+      inline constexpr std::array<const char *, 3> crack_modes = {
+        {"tensile", "shear", "mixed"}};
+
+      /// The length of interface cracked in @p mode [m].
+      inline std::string
+      crack_length(const char *mode)
+      {
+        return std::string("crack_length_") + mode + "_m";
+      }
 
       /// The interface points in crack state @p state.
       inline std::string

@@ -5,6 +5,7 @@
 #include <deal.II/base/timer.h>
 
 #include <grainczm/model/grain_model.h>
+#include <grainczm/solvers/impl_ex_relaxation.h>
 #include <grainczm/solvers/newton.h>
 #include <grainczm/solvers/viscous_loading.h>
 
@@ -79,7 +80,7 @@ namespace grainczm
       /// one [-].
       double minimum_step_fraction = 1e-3;
       /// IMPL-EX: the first relaxation factor, the dashpots' stiffness over
-      /// the interfaces' (GrainModel::set_relaxation_factor()), of the
+      /// the interfaces' (ImplExRelaxation), of the
       /// relaxation steps taken where no platen step finds an equilibrium
       /// within the error; 0: none, the run stops there [-].
       double relaxation_factor = 1.;
@@ -161,6 +162,11 @@ namespace grainczm
                     const PathFollowingParameters &parameters,
                     const double                   displacement_increment,
                     const unsigned int             max_cut_backs);
+      /// Hands the model back to the law alone.
+      ~PathFollowing();
+      PathFollowing(const PathFollowing &) = delete;
+      PathFollowing &
+      operator=(const PathFollowing &) = delete;
 
       /// Finds and commits the next equilibrium state; @p u is the
       /// committed displacement (updated on success).
@@ -235,7 +241,7 @@ namespace grainczm
 
       /**
        * A relaxation step: the shortest platen step with dashpots beside
-       * the interface law (GrainModel::set_relaxation_factor()), stiffer
+       * the interface law (ImplExRelaxation), stiffer
        * until the step converges within the error, softer after steps
        * that stay below it. Relaxation ends when the dashpots carry less
        * than Relaxation tolerance of the reactions: the state is then a
@@ -281,6 +287,9 @@ namespace grainczm
              PathStep                &step);
 
       Model::GrainModel<dim> &model;
+      /// IMPL-EX's held damage and relaxation's dashpots, which the model's
+      /// assembly asks at every interface point.
+      ImplExRelaxation<dim>   point_integration;
       NewtonParameters        newton_parameters;
       PathFollowingParameters parameters;
       Newton<dim>             newton;
