@@ -1,3 +1,5 @@
+#include <deal.II/base/parameter_handler.h>
+
 #include <grainczm/base/exceptions.h>
 #include <grainczm/cohesive_law/interface_properties.h>
 #include <grainczm/cohesive_law/softening_function.h>
@@ -10,6 +12,15 @@ namespace grainczm
 {
   namespace CohesiveLaw
   {
+    namespace
+    {
+      constexpr double MPa    = 1e6;
+      constexpr double GPa    = 1e9;
+      constexpr double um     = 1e-6;
+      constexpr double degree = M_PI / 180.;
+      namespace Patterns      = dealii::Patterns;
+    } // namespace
+
     SofteningLengthRule
     parse_softening_length_rule(const std::string &name)
     {
@@ -144,6 +155,140 @@ namespace grainczm
                 residual_shear_strength(-tensile_strength),
               "the residual strength must stay below the peak strength at the "
               "tension cut-off");
+    }
+
+    void
+    TypeCoefficients::declare_parameters(dealii::ParameterHandler &prm,
+                                         const bool                required)
+    {
+      prm.declare_entry("Tensile strength (MPa)",
+                        "1",
+                        Patterns::Double(0),
+                        "sigma_t,c = f_t, in MPa (Table 3). Required.",
+                        required);
+      prm.declare_entry("Residual tensile strength (MPa)",
+                        "0",
+                        Patterns::Double(0),
+                        "sigma_res,t,c, in MPa (Table 3). Only 0 is "
+                        "supported: a broken interface carries no tension.",
+                        required);
+      prm.declare_entry("Cohesion (MPa)",
+                        "1",
+                        Patterns::Double(0),
+                        "c_c of eq. (1), in MPa (Table 3). Required.",
+                        required);
+      prm.declare_entry("Residual cohesion (MPa)",
+                        "0",
+                        Patterns::Double(0),
+                        "c_res,c, in MPa (Table 3). Required.",
+                        required);
+      prm.declare_entry("Friction angle (degrees)",
+                        "0",
+                        Patterns::Double(0, 90),
+                        "phi_c of eq. (1), in degrees, in [0, 90) "
+                        "(Table 3). Required.",
+                        required);
+      prm.declare_entry("Residual friction angle (degrees)",
+                        "0",
+                        Patterns::Double(0, 90),
+                        "phi_res,c, in degrees, below phi_c (Table 3). "
+                        "Required.",
+                        required);
+      prm.declare_entry("Normal stiffness (GPa/m)",
+                        "1",
+                        Patterns::Double(0),
+                        "K_n,c = k_t of eq. (4) and k_n0 of eq. (16), in "
+                        "GPa/m (Table 3). Required.",
+                        required);
+      prm.declare_entry("Shear to normal stiffness ratio",
+                        "1",
+                        Patterns::Double(0),
+                        "k_sh,c / k_n,c (Table 3). Required.",
+                        required);
+    }
+
+    void
+    TypeCoefficients::parse_parameters(dealii::ParameterHandler &prm,
+                                       const std::string        &where)
+    {
+      tensile_strength = prm.get_double("Tensile strength (MPa)") * MPa;
+      residual_tensile_strength =
+        prm.get_double("Residual tensile strength (MPa)") * MPa;
+      cohesion          = prm.get_double("Cohesion (MPa)") * MPa;
+      residual_cohesion = prm.get_double("Residual cohesion (MPa)") * MPa;
+      friction_angle    = prm.get_double("Friction angle (degrees)") * degree;
+      residual_friction_angle =
+        prm.get_double("Residual friction angle (degrees)") * degree;
+      normal_stiffness = prm.get_double("Normal stiffness (GPa/m)") * GPa;
+      shear_to_normal_stiffness =
+        prm.get_double("Shear to normal stiffness ratio");
+      if (residual_tensile_strength != 0.)
+        throw InputError(where + "Residual tensile strength (MPa) must be 0: a "
+                                 "fully damaged interface carries no tension "
+                                 "(doc/theory.md).");
+    }
+
+    void
+    LawOptions::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.declare_entry("Softening length rule",
+                        "paper",
+                        Patterns::Selection("paper|energy consistent"),
+                        "Length of the softening branch: 'paper' uses eqs. "
+                        "(13)-(14), u_res - u_p = 3 G/f (dissipates 1.159 G); "
+                        "'energy consistent' uses G/(0.386307 f) (dissipates "
+                        "G). The paper's rule is the default so that results "
+                        "compare like for like with the DEM model.");
+      prm.declare_entry("Mode II to mode I energy ratio",
+                        "2",
+                        Patterns::Double(0),
+                        "G_IIc / G_Ic [-]; the seed uses 2.");
+      prm.declare_entry("Maximum closure (um)",
+                        "5",
+                        Patterns::Double(0),
+                        "u_max of the Bandis closure law, eq. (16), in "
+                        "micrometres (the seed gives no value; see "
+                        "doc/theory.md).");
+      prm.declare_entry("Closure linearization ratio",
+                        "0.95",
+                        Patterns::Double(0, 1),
+                        "Closure ratio u/u_max beyond which eq. (16) is "
+                        "continued linearly with its tangent, so that a "
+                        "closure beyond u_max stays defined [-], in (0, 1).");
+    }
+
+    void
+    LawOptions::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      softening_length_rule =
+        parse_softening_length_rule(prm.get("Softening length rule"));
+      mode_II_to_mode_I_energy =
+        prm.get_double("Mode II to mode I energy ratio");
+      maximum_closure = prm.get_double("Maximum closure (um)") * um;
+      closure_linearization_ratio =
+        prm.get_double("Closure linearization ratio");
+    }
+
+    InterfaceProperties
+    make_interface_properties(const TypeCoefficients &coefficients,
+                              const LawOptions       &options,
+                              const double            mode_I_energy)
+    {
+      InterfaceProperties p;
+      p.normal_stiffness = coefficients.normal_stiffness;
+      p.shear_stiffness =
+        coefficients.normal_stiffness * coefficients.shear_to_normal_stiffness;
+      p.tensile_strength        = coefficients.tensile_strength;
+      p.cohesion                = coefficients.cohesion;
+      p.friction_angle          = coefficients.friction_angle;
+      p.residual_cohesion       = coefficients.residual_cohesion;
+      p.residual_friction_angle = coefficients.residual_friction_angle;
+      p.mode_I_energy           = mode_I_energy;
+      p.mode_II_energy  = options.mode_II_to_mode_I_energy * mode_I_energy;
+      p.maximum_closure = options.maximum_closure;
+      p.closure_linearization_ratio = options.closure_linearization_ratio;
+      p.softening_length_rule       = options.softening_length_rule;
+      return p;
     }
   } // namespace CohesiveLaw
 } // namespace grainczm

@@ -200,63 +200,13 @@ namespace grainczm
                             "The two minerals this interface type joins "
                             "(Table 2), e.g. 'Quartz, Biotite'. Required.",
                             required);
-          prm.declare_entry("Tensile strength (MPa)",
-                            "1",
-                            Patterns::Double(0),
-                            "sigma_t,c = f_t, in MPa (Table 3). Required.",
-                            required);
-          prm.declare_entry("Residual tensile strength (MPa)",
-                            "0",
-                            Patterns::Double(0),
-                            "sigma_res,t,c, in MPa (Table 3). Only 0 is "
-                            "supported: a broken interface carries no tension.",
-                            required);
-          prm.declare_entry("Cohesion (MPa)",
-                            "1",
-                            Patterns::Double(0),
-                            "c_c of eq. (1), in MPa (Table 3). Required.",
-                            required);
-          prm.declare_entry("Residual cohesion (MPa)",
-                            "0",
-                            Patterns::Double(0),
-                            "c_res,c, in MPa (Table 3). Required.",
-                            required);
-          prm.declare_entry("Friction angle (degrees)",
-                            "0",
-                            Patterns::Double(0, 90),
-                            "phi_c of eq. (1), in degrees, in [0, 90) "
-                            "(Table 3). Required.",
-                            required);
-          prm.declare_entry("Residual friction angle (degrees)",
-                            "0",
-                            Patterns::Double(0, 90),
-                            "phi_res,c, in degrees, below phi_c (Table 3). "
-                            "Required.",
-                            required);
-          prm.declare_entry("Normal stiffness (GPa/m)",
-                            "1",
-                            Patterns::Double(0),
-                            "K_n,c = k_t of eq. (4) and k_n0 of eq. (16), in "
-                            "GPa/m (Table 3). Required.",
-                            required);
-          prm.declare_entry("Shear to normal stiffness ratio",
-                            "1",
-                            Patterns::Double(0),
-                            "k_sh,c / k_n,c (Table 3). Required.",
-                            required);
+          CohesiveLaw::TypeCoefficients::declare_parameters(prm, required);
           prm.leave_subsection();
         }
       prm.leave_subsection();
 
       prm.enter_subsection("Interface law");
-      prm.declare_entry("Softening length rule",
-                        "paper",
-                        Patterns::Selection("paper|energy consistent"),
-                        "Length of the softening branch: 'paper' uses eqs. "
-                        "(13)-(14), u_res - u_p = 3 G/f (dissipates 1.159 G); "
-                        "'energy consistent' uses G/(0.386307 f) (dissipates "
-                        "G). The paper's rule is the default so that results "
-                        "compare like for like with the DEM model.");
+      CohesiveLaw::LawOptions::declare_parameters(prm);
       prm.declare_entry("Mixed-mineral toughness rule",
                         "minimum",
                         Patterns::Selection(
@@ -264,22 +214,6 @@ namespace grainczm
                         "G_Ic of an interface between two different minerals, "
                         "from the minerals' G_Ic = K_Ic^2/E (the seed is "
                         "silent; see doc/theory.md).");
-      prm.declare_entry("Mode II to mode I energy ratio",
-                        "2",
-                        Patterns::Double(0),
-                        "G_IIc / G_Ic [-]; the seed uses 2.");
-      prm.declare_entry("Maximum closure (um)",
-                        "5",
-                        Patterns::Double(0),
-                        "u_max of the Bandis closure law, eq. (16), in "
-                        "micrometres (the seed gives no value; see "
-                        "doc/theory.md).");
-      prm.declare_entry("Closure linearization ratio",
-                        "0.95",
-                        Patterns::Double(0, 1),
-                        "Closure ratio u/u_max beyond which eq. (16) is "
-                        "continued linearly with its tangent, so that a "
-                        "closure beyond u_max stays defined [-], in (0, 1).");
       prm.leave_subsection();
     }
 
@@ -366,28 +300,9 @@ namespace grainczm
                                  prm.get("Minerals") + " given; allowed: " +
                                  join(names, ", ") + ").");
             }
-          type.tensile_strength =
-            prm.get_double("Tensile strength (MPa)") * MPa;
-          type.residual_tensile_strength =
-            prm.get_double("Residual tensile strength (MPa)") * MPa;
-          type.cohesion = prm.get_double("Cohesion (MPa)") * MPa;
-          type.residual_cohesion =
-            prm.get_double("Residual cohesion (MPa)") * MPa;
-          type.friction_angle =
-            prm.get_double("Friction angle (degrees)") * degree;
-          type.residual_friction_angle =
-            prm.get_double("Residual friction angle (degrees)") * degree;
-          type.normal_stiffness =
-            prm.get_double("Normal stiffness (GPa/m)") * GPa;
-          type.shear_to_normal_stiffness =
-            prm.get_double("Shear to normal stiffness ratio");
+          type.law.parse_parameters(prm, where);
           prm.leave_subsection();
 
-          if (type.residual_tensile_strength != 0.)
-            throw InputError(where +
-                             "Residual tensile strength (MPa) must be 0: a "
-                             "fully damaged interface carries no tension "
-                             "(doc/theory.md).");
           unsigned int &slot = type_of_pair[type.mineral_a][type.mineral_b];
           if (slot != 0)
             throw InputError(where + "Minerals: the pair " + pair[0] + ", " +
@@ -408,14 +323,9 @@ namespace grainczm
                              "; every pair of minerals needs one (Table 2).");
 
       prm.enter_subsection("Interface law");
-      softening_length_rule = CohesiveLaw::parse_softening_length_rule(
-        prm.get("Softening length rule"));
+      law_options.parse_parameters(prm);
       toughness_rule =
         parse_toughness_rule(prm.get("Mixed-mineral toughness rule"));
-      toughness_ratio = prm.get_double("Mode II to mode I energy ratio");
-      maximum_closure = prm.get_double("Maximum closure (um)") * um;
-      closure_linearization_ratio =
-        prm.get_double("Closure linearization ratio");
       prm.leave_subsection();
 
       // Every interface type must give a law that can be evaluated.
@@ -493,22 +403,8 @@ namespace grainczm
     CohesiveLaw::InterfaceProperties
     MaterialLibrary::interface_properties(const unsigned int id) const
     {
-      const InterfaceType             &type = interface_type(id);
-      CohesiveLaw::InterfaceProperties p;
-      p.normal_stiffness = type.normal_stiffness;
-      p.shear_stiffness =
-        type.normal_stiffness * type.shear_to_normal_stiffness;
-      p.tensile_strength            = type.tensile_strength;
-      p.cohesion                    = type.cohesion;
-      p.friction_angle              = type.friction_angle;
-      p.residual_cohesion           = type.residual_cohesion;
-      p.residual_friction_angle     = type.residual_friction_angle;
-      p.mode_I_energy               = interface_mode_I_energy(id);
-      p.mode_II_energy              = toughness_ratio * p.mode_I_energy;
-      p.maximum_closure             = maximum_closure;
-      p.closure_linearization_ratio = closure_linearization_ratio;
-      p.softening_length_rule       = softening_length_rule;
-      return p;
+      return CohesiveLaw::make_interface_properties(
+        interface_type(id).law, law_options, interface_mode_I_energy(id));
     }
 
     void
@@ -531,9 +427,11 @@ namespace grainczm
 
       out << "\nInterface types (Tables 2-3) and derived quantities "
              "(eqs. 9-14; s_p, s_res at sigma_n = 0)\n"
-          << "softening length rule: " << to_string(softening_length_rule)
-          << ", G_IIc/G_Ic = " << toughness_ratio
-          << ", u_max = " << format(maximum_closure / um) << " um\n";
+          << "softening length rule: "
+          << to_string(law_options.softening_length_rule)
+          << ", G_IIc/G_Ic = " << law_options.mode_II_to_mode_I_energy
+          << ", u_max = " << format(law_options.maximum_closure / um)
+          << " um\n";
       out << std::setw(4) << "id"
           << "  " << std::left << std::setw(26) << "minerals" << std::right
           << std::setw(8) << "f_t" << std::setw(8) << "c" << std::setw(6)

@@ -604,8 +604,9 @@ namespace grainczm
         }
     }
 
+    // Inlined into assemble(): the explicit step's hot loop.
     template <int dim>
-    void
+    [[gnu::always_inline]] inline void
     GrainModel<dim>::assemble_interfaces(const double *v_local,
                                          double       *f_local,
                                          double       *g_local,

@@ -141,7 +141,8 @@ namespace grainczm
           double stiffest = 0;
           for (unsigned int id = 1; id <= materials.n_interface_types(); ++id)
             stiffest =
-              std::max(stiffest, materials.interface_type(id).normal_stiffness);
+              std::max(stiffest,
+                       materials.interface_type(id).law.normal_stiffness);
           contact_stiffness = parameters.contact_stiffness_factor * stiffest;
           bool touches_top = false, touches_bottom = false;
           for (const auto &node : contact_nodes)

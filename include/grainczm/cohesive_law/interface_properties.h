@@ -3,6 +3,11 @@
 
 #include <string>
 
+namespace dealii
+{
+  class ParameterHandler;
+}
+
 namespace grainczm
 {
   namespace CohesiveLaw
@@ -76,6 +81,56 @@ namespace grainczm
       void
       check(const std::string &context) const;
     };
+
+    /**
+     * The law's coefficients of one interface type as the parameter file
+     * gives them (Table 3, SI units), declared and read here in the
+     * interface type's subsection: a law with other coefficients changes
+     * this folder only. The materials library adds what comes from the
+     * minerals (the fracture energies, eq. 15).
+     */
+    struct TypeCoefficients
+    {
+      double tensile_strength          = 0.; ///< [Pa]
+      double residual_tensile_strength = 0.; ///< [Pa], must be 0
+      double cohesion                  = 0.; ///< [Pa]
+      double residual_cohesion         = 0.; ///< [Pa]
+      double friction_angle            = 0.; ///< [rad]
+      double residual_friction_angle   = 0.; ///< [rad]
+      double normal_stiffness          = 0.; ///< [Pa/m]
+      double shear_to_normal_stiffness = 0.; ///< k_s / k_n [-]
+
+      /// Declares the entries in the current subsection; @p required: the
+      /// file must set each.
+      static void
+      declare_parameters(dealii::ParameterHandler &prm, const bool required);
+      /// Reads them from the current subsection; InputError starting with
+      /// @p where (the subsection's path) for a value the law cannot take.
+      void
+      parse_parameters(dealii::ParameterHandler &prm, const std::string &where);
+    };
+
+    /// The law's options common to every interface type, in subsection
+    /// "Interface law" (declared and read in the current subsection).
+    struct LawOptions
+    {
+      SofteningLengthRule softening_length_rule    = SofteningLengthRule::paper;
+      double              mode_II_to_mode_I_energy = 2.;    ///< [-]
+      double              maximum_closure          = 0.;    ///< u_max [m]
+      double              closure_linearization_ratio = 0.; ///< [-]
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /// The properties of an interface type from its @p coefficients, the
+    /// law's @p options and its mode I fracture energy [J/m^2].
+    InterfaceProperties
+    make_interface_properties(const TypeCoefficients &coefficients,
+                              const LawOptions       &options,
+                              const double            mode_I_energy);
   } // namespace CohesiveLaw
 } // namespace grainczm
 

@@ -49,14 +49,8 @@ namespace grainczm
     {
       unsigned int id; ///< 1-based, as in Tables 2-3
       unsigned int mineral_a, mineral_b;
-      double       tensile_strength;          ///< [Pa]
-      double       residual_tensile_strength; ///< [Pa], must be 0
-      double       cohesion;                  ///< [Pa]
-      double       residual_cohesion;         ///< [Pa]
-      double       friction_angle;            ///< [rad]
-      double       residual_friction_angle;   ///< [rad]
-      double       normal_stiffness;          ///< [Pa/m]
-      double       shear_to_normal_stiffness; ///< k_s / k_n [-]
+      /// The law's coefficients (Table 3).
+      CohesiveLaw::TypeCoefficients law;
     };
 
     class MaterialLibrary
@@ -128,11 +122,8 @@ namespace grainczm
       /// type_of_pair[a][b] = interface type id (symmetric).
       std::vector<std::vector<unsigned int>> type_of_pair;
 
-      MixedToughnessRule               toughness_rule;
-      double                           toughness_ratio;
-      double                           maximum_closure;
-      double                           closure_linearization_ratio;
-      CohesiveLaw::SofteningLengthRule softening_length_rule;
+      MixedToughnessRule      toughness_rule;
+      CohesiveLaw::LawOptions law_options;
     };
   } // namespace Materials
 } // namespace grainczm

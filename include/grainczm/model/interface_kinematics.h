@@ -34,7 +34,18 @@ namespace grainczm
     global_force(const InterfacePoint<dim>    &point,
                  const dealii::Tensor<1, dim> &t)
     {
-      return point.weight * transpose(point.rotation) * t;
+      // (w R^T) t entry by entry, in the order deal.II's product takes:
+      // without the transpose's temporary, which the explicit step's
+      // memory-bound kernel feels.
+      dealii::Tensor<1, dim> force;
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          double sum = (point.rotation[0][c] * point.weight) * t[0];
+          for (unsigned int r = 1; r < dim; ++r)
+            sum += (point.rotation[r][c] * point.weight) * t[r];
+          force[c] = sum;
+        }
+      return force;
     }
   } // namespace Model
 } // namespace grainczm
