@@ -1,6 +1,8 @@
 // The finite-element model against closed forms: patch tests of the
 // effective modulus, Newton's quadratic convergence, and the work to pull two
 // blocks apart across one cohesive interface.
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/component_mask.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
@@ -15,6 +17,7 @@
 #include <grainczm/mesh/grain_mesh_reader.h>
 #include <grainczm/model/grain_model.h>
 #include <grainczm/model/node_block_stiffness.h>
+#include <grainczm/model/vector_entries.h>
 #include <grainczm/postprocess/postprocessor.h>
 #include <grainczm/solvers/newton.h>
 
@@ -24,6 +27,8 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <memory>
 
 using namespace grainczm;
@@ -540,4 +545,41 @@ TEST(Model, NodeBlocksMultiplyLikeTheMatrix)
                 odd_vector.trilinos_vector().Map(),
                 odd_vector.trilinos_vector().Map());
   EXPECT_FALSE(blocks.applicable());
+}
+
+// Where a run's message says a vector is largest (a fault's displacement, a
+// failed step's residual): the DoF, its component and its node, checked
+// against deal.II's own support points and component masks.
+TEST(Model, LargestEntryNamesTheDofAndItsNode)
+{
+  Specimen    specimen(3, 4, 1e-3, rock(2.3e5 * 1e4));
+  const auto &dof_handler = specimen.model->get_dof_handler();
+  const auto  y_dofs      = dealii::DoFTools::extract_dofs(
+    dof_handler, dealii::ComponentMask(std::vector<bool>{false, true}));
+  std::map<dealii::types::global_dof_index, dealii::Point<2>> support;
+  dealii::DoFTools::map_dofs_to_support_points(specimen.model->get_mapping(),
+                                               dof_handler,
+                                               support);
+  Model::VectorType v = specimen.model->create_vector();
+  for (const auto [k, other] :
+       {std::pair<unsigned int, unsigned int>{7, 30},
+        std::pair<unsigned int, unsigned int>{
+          static_cast<unsigned int>(v.size() / 2 + 1), 3}})
+    {
+      v                = 0.;
+      v(k)             = -5.;
+      v(other)         = 3.;
+      const auto entry = Model::largest_entry(*specimen.model, v);
+      EXPECT_EQ(entry.dof, k);
+      EXPECT_EQ(entry.value, -5.);
+      EXPECT_EQ(entry.component, y_dofs.is_element(k) ? 1u : 0u);
+      EXPECT_LT((entry.position - support.at(k)).norm(), 1e-12);
+      // A non-finite entry ranks above every finite one.
+      v(other)              = std::numeric_limits<double>::quiet_NaN();
+      const auto not_finite = Model::largest_entry(*specimen.model, v);
+      EXPECT_EQ(not_finite.dof, other);
+      EXPECT_NE(Model::describe_location(not_finite)
+                  .find("DoF " + std::to_string(other) + " ("),
+                std::string::npos);
+    }
 }
