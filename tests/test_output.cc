@@ -6,6 +6,7 @@
 #include <grainczm/base/exceptions.h>
 #include <grainczm/output/statistics_table.h>
 #include <grainczm/run/progress_line.h>
+#include <grainczm/run/time_left.h>
 
 #include <gtest/gtest.h>
 
@@ -96,4 +97,36 @@ TEST(ProgressLine, AnUnknownModeIsANamedError)
       EXPECT_NE(std::string(error.what()).find("Run/Progress"),
                 std::string::npos);
     }
+}
+
+// A compression test to 50 % post-peak: 1 s per step of 1 um towards 1 mm;
+// the stress rises by 1 MPa a step to 100 MPa at step 100, then falls by
+// 2 MPa a step. Before the fall the estimate is the bound to the final
+// displacement; once the stress has fallen by more than 2 % of the peak,
+// the time to 50 MPa at 2 MPa a second.
+TEST(TimeLeftEstimate, FollowsTheFallToThePostPeakStopOnceThereIsOne)
+{
+  using grainczm::Run::TimeLeftEstimate;
+  TimeLeftEstimate left(0., 1e-3, 0.5, false);
+  EXPECT_LT(left.estimate().seconds, 0.);
+  double peak = 0.;
+  for (int step = 1; step <= 100; ++step)
+    {
+      peak = step * 1e6;
+      left.record(step * 1e-6, -peak, -peak, step);
+    }
+  EXPECT_DOUBLE_EQ(left.estimate().seconds, 900.);
+  EXPECT_EQ(left.estimate().target,
+            "at most, to the final platen displacement");
+  left.record(101e-6, -99e6, -peak, 101.); // 1 % down: not yet a fall
+  EXPECT_NEAR(left.estimate().seconds, 101. * 899. / 101., 1e-9);
+  left.record(102e-6, -96e6, -peak, 102.); // 4 MPa in 2 s
+  EXPECT_DOUBLE_EQ(left.estimate().seconds, (96. - 50.) / 2.);
+  EXPECT_EQ(left.estimate().target, "to the post-peak stop at the fall so far");
+
+  // Without a stop rule the bound is the final displacement, said plainly.
+  TimeLeftEstimate to_the_end(0., 1e-3, 0., false);
+  to_the_end.record(1e-4, 5e6, 5e6, 10.);
+  EXPECT_DOUBLE_EQ(to_the_end.estimate().seconds, 90.);
+  EXPECT_EQ(to_the_end.estimate().target, "to the final platen displacement");
 }

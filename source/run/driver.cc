@@ -20,6 +20,7 @@
 #include <grainczm/run/log.h>
 #include <grainczm/run/parameters.h>
 #include <grainczm/run/resume.h>
+#include <grainczm/run/time_left.h>
 #include <grainczm/solvers/stepper.h>
 
 #include <algorithm>
@@ -81,16 +82,12 @@ namespace grainczm
       /**
        * The end of a step's log line: the wall time so far (what a step
        * costs; the table stays deterministic), the cracked interface
-       * points, and the time left to the final platen displacement at this
-       * session's rate of travel.
+       * points, and the time left (TimeLeftEstimate).
        */
       std::string
       progress(const Model::GrainModel<2> &model,
-               const double                displacement,
-               const double                start_displacement,
-               const double                final_displacement,
                const double                wall_time,
-               const double                session_time)
+               const TimeLeft             &left)
       {
         const auto   counts    = Postprocess::crack_state_counts(model);
         unsigned int softening = 0, broken = 0;
@@ -99,12 +96,9 @@ namespace grainczm
         std::ostringstream out;
         out << static_cast<long>(wall_time) << " s; points softening "
             << softening << ", broken " << broken;
-        const double travelled = std::abs(displacement - start_displacement),
-                     left      = std::abs(final_displacement - displacement);
-        if (travelled > 0 && session_time > 0)
-          out << "; about "
-              << static_cast<long>(session_time * left / travelled)
-              << " s left to the final platen displacement at this rate";
+        if (left.seconds >= 0)
+          out << "; about " << static_cast<long>(left.seconds) << " s left "
+              << left.target << " at this session's rate";
         return out.str();
       }
 
@@ -274,11 +268,15 @@ namespace grainczm
       last_stress =
         dealii::Utilities::MPI::broadcast(communicator, last_stress, 0);
       // Where this session started, for the estimate of the time left.
-      const double  start_displacement = model.platen_shortening();
-      double       &peak_stress        = record.peak_stress;
-      const double  wall_before        = record.wall_time;
-      dealii::Timer timer;
-      const auto    snapshot = [&]() {
+      const double     start_displacement = model.platen_shortening();
+      TimeLeftEstimate time_left(start_displacement,
+                                 run.final_shortening,
+                                 run.stop_fraction,
+                                 run.stop_drop > 0);
+      double          &peak_stress = record.peak_stress;
+      const double     wall_before = record.wall_time;
+      dealii::Timer    timer;
+      const auto       snapshot = [&]() {
         snapshots.write(step,
                         stepper->snapshot_time(),
                         model,
@@ -311,7 +309,7 @@ namespace grainczm
       struct LastStep
       {
         double       stress = 0., wall = 0.;
-        double       seconds_left = -1.; ///< < 0: no estimate yet
+        TimeLeft     left;
         unsigned int softening = 0, broken = 0;
       } last;
       const unsigned int n_nominal = run.loading().n_steps;
@@ -333,12 +331,11 @@ namespace grainczm
           line << "; points softening " << last.softening << ", broken "
                << last.broken;
         line << "; " << clock_text(wall_before + now);
-        if (last.seconds_left >= 0)
+        if (last.left.seconds >= 0)
           line << ", about "
                << clock_text(
-                    std::max(0., last.seconds_left - (now - last.wall)))
-               << " left to the final platen displacement at this "
-                    "session's rate";
+                    std::max(0., last.left.seconds - (now - last.wall)))
+               << " left " << last.left.target << " at this session's rate";
         if (!text.empty())
           line << "; " << text;
         log.progress(line.str());
@@ -420,34 +417,31 @@ namespace grainczm
             }
           if (root) // a long run never loses what it computed
             statistics->add_row(row);
+          if (std::abs(stress) > std::abs(peak_stress))
+            peak_stress = stress;
+          time_left.record(outcome.platen_displacement,
+                           stress,
+                           peak_stress,
+                           timer.wall_time());
           log << name << " " << std::setw(4) << step << "  displacement "
               << std::setw(12) << outcome.platen_displacement << " m  "
               << load_name << " " << load_text(stress, 12) << outcome.details
               << "  ["
               << progress(model,
-                          outcome.platen_displacement,
-                          start_displacement,
-                          run.final_shortening,
                           wall_before + timer.wall_time(),
-                          timer.wall_time())
+                          time_left.estimate())
               << "]\n";
           log.flush();
           if (run.output_every > 0 && step % run.output_every == 0)
             snapshot();
-          if (std::abs(stress) > std::abs(peak_stress))
-            peak_stress = stress;
           {
             const auto counts = Postprocess::crack_state_counts(model);
             last.softening = last.broken = 0;
             for (unsigned int s = 1; s < counts.size(); ++s)
               (s < 4 ? last.softening : last.broken) += counts[s];
-            last.stress        = stress;
-            last.wall          = timer.wall_time();
-            const double moved = std::abs(outcome.platen_displacement -
-                                          start_displacement),
-                         to_go = std::abs(run.final_shortening -
-                                          outcome.platen_displacement);
-            last.seconds_left  = moved > 0 ? last.wall * to_go / moved : -1.;
+            last.stress = stress;
+            last.wall   = timer.wall_time();
+            last.left   = time_left.estimate();
             if (log.progress_due())
               show_progress("");
           }

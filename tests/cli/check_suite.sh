@@ -8,8 +8,13 @@
 # 1's toughness it may have no peak: doc/lab.md).
 set -euo pipefail
 r=$1
+# The figures too (Figs. 10 and 11 of the seed, the envelope, the cracks),
+# where the machine has matplotlib.
+figures=""
+/usr/bin/python3 -c "import matplotlib" 2> /dev/null &&
+  figures="ucs_stress_strain.png ucs_volumetric.png brazilian.png envelope.png fracture_ucs.png"
 for f in report.md results.csv results.json ucs/run.prm ucs/statistics.csv \
-         brazilian/statistics.csv; do
+         brazilian/statistics.csv $figures; do
   [ -s "$r/$f" ] || { echo "missing $r/$f" >&2; exit 1; }
 done
 grep -q "^| UCS (MPa) | 200 ± 22 | 207 |" "$r/report.md"
