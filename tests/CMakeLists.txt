@@ -326,6 +326,11 @@ add_test(NAME cli.ucs_recalibrated_post_peak
 set_tests_properties(cli.ucs_recalibrated_post_peak PROPERTIES
   FIXTURES_REQUIRED ucs_recalibrated)
 # A suite of some tests only runs them and marks what it cannot measure.
+add_test(NAME cli.suite_full_triangles
+  COMMAND bash -c "'$<TARGET_FILE:grainczm>' suite '${CMAKE_SOURCE_DIR}/tests/cli/suite_full_triangles.prm' > /dev/null && grep -E '^ +set Element type += triangle' output/test_suite_full_triangles/brazilian/parameters.prm"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.suite_full_triangles PROPERTIES
+  PASS_REGULAR_EXPRESSION "Element type += triangle")
 add_test(NAME cli.suite_some_tests
   COMMAND grainczm suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_some_tests.prm
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

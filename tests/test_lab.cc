@@ -327,3 +327,33 @@ TEST(Lab, MohrCoulombFitOverTheTestsThatPeak)
             "No Mohr–Coulomb fit: peaks at fewer than two confinements (no "
             "peak in 1 compression test(s), up to 321 MPa)");
 }
+
+// Mesh/Element type = auto meshes the seed's full-size specimens with
+// triangles; the quick ones, and any element type the suite file names,
+// are left to the suite file.
+TEST(Lab, FullResolutionTestsAreMeshedWithTrianglesUnlessTheSuiteFileSays)
+{
+  TestSpecification test;
+  test.kind = TestSpecification::Kind::ucs;
+  test.name = "ucs";
+  SuiteParameters suite;
+  suite.final_axial_strain     = 0.01;
+  suite.final_brazilian_strain = 0.01;
+  suite.n_steps                = 50;
+  const auto element_type      = [&]() {
+    const std::string text = test_parameters(test, suite, "suite.prm", "out");
+    const auto        at   = text.find("set Element type = ");
+    return at == std::string::npos ?
+                  std::string("(the suite file's)") :
+                  text.substr(at + 19, text.find('\n', at) - at - 19);
+  };
+  suite.full_resolution        = false;
+  suite.automatic_element_type = true;
+  EXPECT_EQ(element_type(), "(the suite file's)");
+  suite.full_resolution = true;
+  EXPECT_EQ(element_type(), "triangle");
+  test.kind = TestSpecification::Kind::brazilian;
+  EXPECT_EQ(element_type(), "triangle");
+  suite.automatic_element_type = false;
+  EXPECT_EQ(element_type(), "(the suite file's)");
+}

@@ -158,6 +158,9 @@ namespace grainczm
       resume             = prm.get_bool("Resume");
       processes_per_test = prm.get_integer("Processes per test");
       prm.leave_subsection();
+      prm.enter_subsection("Mesh");
+      automatic_element_type = prm.get("Element type") == "auto";
+      prm.leave_subsection();
       // The solver is the run's (Run/Solver): each test's run file includes
       // the suite file.
       prm.enter_subsection("Run");
@@ -233,6 +236,10 @@ namespace grainczm
       else
         p << "  set Shape       = rectangle\n  set Width (mm)  = " << size.width
           << "\n  set Height (mm) = " << size.height << "\n";
+      // The seed's specimens are meshed with triangles unless the suite
+      // file asks for an element type (doc/lab.md, "Resolution").
+      if (suite.full_resolution && suite.automatic_element_type)
+        p << "end\n\nsubsection Mesh\n  set Element type = triangle\n";
       p << "end\n\nsubsection Grain structure\n  set Random seed = "
         << test.seed
         << "\nend\n\nsubsection Model\n  set Platen condition       = contact\n"

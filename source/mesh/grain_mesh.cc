@@ -22,11 +22,14 @@ namespace grainczm
     {
       namespace Patterns = dealii::Patterns;
       prm.enter_subsection("Mesh");
-      prm.declare_entry("Element type",
-                        "quadrilateral",
-                        Patterns::Selection("quadrilateral|triangle"),
-                        "Quadrilaterals (gmsh recombination, every element a "
-                        "quad) or triangles.");
+      prm.declare_entry(
+        "Element type",
+        "auto",
+        Patterns::Selection("auto|quadrilateral|triangle"),
+        "Quadrilaterals (gmsh recombination, every element a quad) or "
+        "triangles. auto: quadrilaterals, except in the tests of a suite at "
+        "Suite/Resolution = full, which are meshed with triangles (as "
+        "accurate there and twice as fast: doc/lab.md).");
       prm.declare_entry("Elements across a grain",
                         "3",
                         Patterns::Double(0.5),

@@ -28,8 +28,10 @@ namespace grainczm
       /// Implicit solver: IMPL-EX damage integration under displacement
       /// control (default), or the law itself under automatic path
       /// following (doc/path_following.md).
-      bool                impl_ex         = true;
-      bool                full_resolution = false;
+      bool impl_ex         = true;
+      bool full_resolution = false;
+      /// Mesh/Element type = auto: triangles at full resolution.
+      bool                automatic_element_type = true;
       std::vector<double> confining_stresses; ///< [Pa]
       bool                ucs = true, biaxial = true, brazilian = true;
       unsigned int        n_realizations = 1;
