@@ -357,3 +357,42 @@ TEST(Lab, FullResolutionTestsAreMeshedWithTrianglesUnlessTheSuiteFileSays)
   suite.automatic_element_type = false;
   EXPECT_EQ(element_type(), "(the suite file's)");
 }
+
+// The report says when a peak is the end of an explicit stage that stopped
+// at the cycle limit: the stress of such a stage can stand above the
+// quasi-static peak (doc/validation.md). The peak row of the synthetic curve
+// is row 380.
+TEST(Lab, APeakOutsideEquilibriumIsSaidInTheReport)
+{
+  SuiteParameters suite;
+  suite.crack_initiation_threshold = 0.01;
+  suite.ucs = true, suite.biaxial = false, suite.brazilian = false;
+  TestSpecification test;
+  test.kind          = TestSpecification::Kind::ucs;
+  test.name          = "ucs";
+  LoadingCurve curve = synthetic_curve(60e9, 0.25, 90 * MPa, 170 * MPa);
+  const auto   with  = [&](const double ratio, const double platens) {
+    LoadingCurve c = curve;
+    c.unbalanced_ratio.assign(c.size(), 9.9e-6);
+    c.platen_force_difference.assign(c.size(), 0.001);
+    c.unbalanced_ratio[380]        = ratio;
+    c.platen_force_difference[380] = platens;
+    return measure(test, c, suite);
+  };
+  EXPECT_FALSE(measure(test, curve, suite).peak_in_equilibrium.has_value());
+  EXPECT_TRUE(*with(9.9e-6, -0.005).peak_in_equilibrium);
+  EXPECT_FALSE(*with(3e-4, 0.005).peak_in_equilibrium);   // the ratio
+  EXPECT_FALSE(*with(9.9e-6, -0.02).peak_in_equilibrium); // the platens
+  const TestResult   capped = with(3e-4, 0.078);
+  std::ostringstream report;
+  write_report(report, suite, {capped}, "explicit");
+  EXPECT_NE(report.str().find("ucs: the peak is the end of a stage that did "
+                              "not reach equilibrium** (unbalanced force "
+                              "ratio 0.0003 against 1e-05, platen forces 7.8 "
+                              "% apart against 1 %)"),
+            std::string::npos)
+    << report.str();
+  std::ostringstream settled;
+  write_report(settled, suite, {with(9.9e-6, 0.005)}, "explicit");
+  EXPECT_EQ(settled.str().find("did not reach equilibrium"), std::string::npos);
+}

@@ -40,7 +40,7 @@ namespace grainczm
             test.kind == Lab::TestSpecification::Kind::brazilian;
           return Lab::measure(test,
                               Lab::read_curve(statistics.string(), disc),
-                              parameters.crack_initiation_threshold);
+                              parameters);
         };
         const unsigned int seed =
           prm.get_integer({"Grain structure"}, "Random seed");

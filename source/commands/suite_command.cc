@@ -88,7 +88,7 @@ namespace grainczm
         const auto curve =
           Lab::read_curve((report / test.name / "statistics.csv").string(),
                           disc);
-        return Lab::measure(test, curve, suite.crack_initiation_threshold);
+        return Lab::measure(test, curve, suite);
       };
       const auto say = [](const std::string &line) {
         // One write per line: the groups' lines must not interleave.

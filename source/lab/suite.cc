@@ -161,6 +161,10 @@ namespace grainczm
       prm.enter_subsection("Mesh");
       automatic_element_type = prm.get("Element type") == "auto";
       prm.leave_subsection();
+      prm.enter_subsection("Explicit");
+      unbalanced_tolerance   = prm.get_double("Unbalanced force tolerance");
+      platen_force_tolerance = prm.get_double("Platen force tolerance");
+      prm.leave_subsection();
       // The solver is the run's (Run/Solver): each test's run file includes
       // the suite file.
       prm.enter_subsection("Run");
@@ -320,7 +324,9 @@ namespace grainczm
         return it == names.end() ? -1 : static_cast<int>(it - names.begin());
       };
       const int gauge_axial   = optional_column(C::gauge_axial_strain),
-                gauge_lateral = optional_column(C::gauge_lateral_strain);
+                gauge_lateral = optional_column(C::gauge_lateral_strain),
+                unbalanced    = optional_column(C::unbalanced_force_ratio),
+                platens       = optional_column(C::platen_force_difference);
       LoadingCurve curve;
       std::string  line;
       // The disc's "axial stress" is P/D; its tensile stress 2P/(pi D).
@@ -341,6 +347,11 @@ namespace grainczm
             {
               curve.gauge_axial_strain.push_back(row[gauge_axial]);
               curve.gauge_lateral_strain.push_back(row[gauge_lateral]);
+            }
+          if (unbalanced >= 0 && platens >= 0)
+            {
+              curve.unbalanced_ratio.push_back(row[unbalanced]);
+              curve.platen_force_difference.push_back(row[platens]);
             }
           curve.axial_strain.push_back(row[axial]);
           curve.lateral_strain.push_back(row[lateral]);
@@ -379,8 +390,10 @@ namespace grainczm
     TestResult
     measure(const TestSpecification &test,
             const LoadingCurve      &curve,
-            const double             crack_initiation_threshold)
+            const SuiteParameters   &suite)
     {
+      const double crack_initiation_threshold =
+        suite.crack_initiation_threshold;
       const double n_interface_points = curve.n_points;
       curve.check(("Test " + test.name).c_str());
       TestResult result;
@@ -388,6 +401,16 @@ namespace grainczm
       const Peak peak        = find_peak(curve.axial_stress);
       result.peak_found      = peak.found;
       result.peak_recovering = peak.recovering;
+      if (peak.index < curve.unbalanced_ratio.size())
+        {
+          result.peak_unbalanced_ratio = curve.unbalanced_ratio[peak.index];
+          result.peak_platen_difference =
+            std::abs(curve.platen_force_difference[peak.index]);
+          result.peak_in_equilibrium =
+            result.peak_unbalanced_ratio < suite.unbalanced_tolerance &&
+            (suite.platen_force_tolerance == 0 ||
+             result.peak_platen_difference < suite.platen_force_tolerance);
+        }
       result.largest_stress  = peak.stress;
       result.peak_stress     = peak.stress;
       result.tensile_cracks  = curve.tensile_cracks.back();
@@ -743,6 +766,21 @@ namespace grainczm
                  "axial strain (%)) before reading this peak as a strength "
                  "(doc/lab.md). The Mohr–Coulomb fit leaves it out while "
                  "two confinements or more with settled peaks remain.\n";
+      for (const auto &r : results)
+        if (r.peak_found && r.peak_in_equilibrium == false)
+          out << "\n**" << r.test.name
+              << ": the peak is the end of a stage that did not reach "
+                 "equilibrium** (unbalanced force ratio "
+              << number(r.peak_unbalanced_ratio, 2) << " against "
+              << number(suite.unbalanced_tolerance, 2) << ", platen forces "
+              << number(100 * r.peak_platen_difference, 2)
+              << " % apart against "
+              << number(100 * suite.platen_force_tolerance, 2)
+              << " %). The stage stopped at Explicit/Maximum cycles per "
+                 "stage while cracks still ran, so the stress may stand "
+                 "above the quasi-static peak (by 3–5 % on the factor-2 "
+                 "UCS: doc/validation.md). A higher cycle limit, or "
+                 "triangles (Mesh/Element type), let such a stage settle.\n";
       out << "\n## Cracks at the end of each test\n\nCracked (softening or "
              "broken) interface length by mode, and cracked points by "
              "interface type (Table 3's ids; mineral pairs in "
@@ -852,6 +890,10 @@ namespace grainczm
               << ", \"peak_found\": " << (r.peak_found ? "true" : "false")
               << ", \"peak_recovering\": "
               << (r.peak_recovering ? "true" : "false")
+              << ", \"peak_in_equilibrium\": "
+              << (!r.peak_in_equilibrium ? "null" :
+                  *r.peak_in_equilibrium ? "true" :
+                                           "false")
               << ", \"peak_stress_Pa\": " << number(r.peak_stress, 9)
               << ", \"modulus_3d_Pa\": " << number(r.three_d.modulus, 9)
               << ", \"poisson_3d\": " << number(r.three_d.poisson, 9) << "}"

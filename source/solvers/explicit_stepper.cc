@@ -1,4 +1,5 @@
 #include <grainczm/base/exceptions.h>
+#include <grainczm/run/statistics_columns.h>
 #include <grainczm/solvers/explicit_dynamics.h>
 #include <grainczm/solvers/stepper.h>
 
@@ -53,8 +54,8 @@ namespace grainczm
                   "damping_work_J_per_m",
                   "energy_balance_error",
                   "kinetic_over_external_work",
-                  "platen_force_difference",
-                  "unbalanced_force_ratio",
+                  Run::Columns::platen_force_difference,
+                  Run::Columns::unbalanced_force_ratio,
                   "time_steps"};
         }
 

@@ -55,6 +55,14 @@ namespace grainczm
                                    std::nullopt;
            },
            true},
+          {"peak_unbalanced_ratio",
+           "unbalanced ratio at the peak",
+           [](const TestResult &r) {
+             return r.peak_found && r.peak_unbalanced_ratio >= 0 ?
+                      std::optional<double>(r.peak_unbalanced_ratio) :
+                      std::nullopt;
+           },
+           false},
           {"largest_stress_MPa",
            "largest MPa",
            [](const TestResult &r) {

@@ -32,6 +32,10 @@ namespace grainczm
       /// At the last row: cracked length in tension, shear, mixed mode [m]
       /// and cracked points per interface type (empty if not recorded).
       std::vector<double> final_crack_length, final_cracked_by_type;
+      /// Per row, the explicit stepper's unbalanced force ratio and the
+      /// top and bottom platen forces' difference over their mean (empty
+      /// for the implicit solver).
+      std::vector<double> unbalanced_ratio, platen_force_difference;
       /// Interface points of the specimen (for thresholds in % of points).
       double n_points = 0;
 

@@ -30,6 +30,10 @@ namespace grainczm
       /// following (doc/path_following.md).
       bool impl_ex         = true;
       bool full_resolution = false;
+      /// The explicit stages' equilibrium (Explicit/Unbalanced force
+      /// tolerance, Platen force tolerance), to say whether a peak's stage
+      /// reached it.
+      double unbalanced_tolerance = 1e-5, platen_force_tolerance = 0.01;
       /// Mesh/Element type = auto: triangles at full resolution.
       bool                automatic_element_type = true;
       std::vector<double> confining_stresses; ///< [Pa]
@@ -87,10 +91,15 @@ namespace grainczm
       bool              peak_found = false;
       /// After the peak the curve climbed back towards it and was still
       /// rising at the end (Lab::Peak::recovering).
-      bool             peak_recovering = false;
-      double           peak_stress; ///< axial (sigma_1) or 2P/(pi D) [Pa]
-      double           largest_stress;
-      ElasticConstants apparent{0, 0}, three_d{0, 0};
+      bool peak_recovering = false;
+      /// The explicit stage of the peak: its unbalanced force ratio and
+      /// platen force difference (< 0: not recorded, the implicit solver),
+      /// and whether they meet the suite's equilibrium tolerances.
+      double peak_unbalanced_ratio = -1., peak_platen_difference = -1.;
+      std::optional<bool> peak_in_equilibrium;
+      double              peak_stress; ///< axial (sigma_1) or 2P/(pi D) [Pa]
+      double              largest_stress;
+      ElasticConstants    apparent{0, 0}, three_d{0, 0};
       /// The same from the gauge points (has_gauges: recorded).
       bool                  has_gauges = false;
       ElasticConstants      gauge_apparent{0, 0}, gauge_three_d{0, 0};
@@ -112,7 +121,7 @@ namespace grainczm
     TestResult
     measure(const TestSpecification &test,
             const LoadingCurve      &curve,
-            const double             crack_initiation_threshold);
+            const SuiteParameters   &suite);
 
     /// report.md: the Table 4 comparison (lab with scatter, DEM, grainczm,
     /// differences in % and in lab standard deviations), the per-test

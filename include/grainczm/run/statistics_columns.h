@@ -38,6 +38,11 @@ namespace grainczm
       inline constexpr const char *grain_energy    = "grain_energy_J_per_m";
       inline constexpr const char *interface_work  = "interface_work_J_per_m";
       inline constexpr const char *elastic_energy  = "elastic_energy_J_per_m";
+      /// The explicit stepper's equilibrium measures at a stage's end.
+      inline constexpr const char *unbalanced_force_ratio =
+        "unbalanced_force_ratio";
+      inline constexpr const char *platen_force_difference =
+        "platen_force_difference";
       inline constexpr const char *dissipated_energy =
         "dissipated_energy_J_per_m";
 
