@@ -131,8 +131,14 @@ def main(report):
         fig, ax = plt.subplots(figsize=(6, 4))
         for d in discs:
             s = read(os.path.join(report, d, "statistics.csv"))
-            ax.plot([100 * e for e in s["axial_strain"]],
-                    [2 / math.pi * v / 1e6 for v in s["axial_stress_Pa"]], label=d)
+            x = [0.0] + [100 * e for e in s["axial_strain"]]
+            y = [0.0] + [2 / math.pi * v / 1e6 for v in s["axial_stress_Pa"]]
+            line, = ax.plot(x, y, label=d)
+            peak = max(range(len(y)), key=lambda i: y[i])
+            ax.plot([x[peak]], [y[peak]], "o", mfc="none", color=line.get_color())
+            text = ("largest %.2f MPa, still rising" if peak == len(y) - 1 else "peak %.2f MPa") % y[peak]
+            ax.annotate(text, xy=(x[peak], y[peak]), xytext=(4, 4), ha="right" if peak == len(y) - 1 else "left",
+                        textcoords="offset points", fontsize=8, color=line.get_color())
         ax.set_xlabel("platen displacement / diameter (%)")
         ax.set_ylabel("tensile stress 2P/(πDt) (MPa)")
         ax.legend(fontsize=8)
