@@ -111,7 +111,7 @@ def ucs_plots(report, test, ci, cd):
         if abs(stress[i] - cd) <= 0.01 * cd:
             ax.plot([axial[i]], [volumetric[i]], "ro", ms=6)
             ax.annotate("CD = %.1f MPa" % cd, xy=(axial[i], volumetric[i]),
-                        xytext=(axial[i] * 0.55, volumetric[i]), fontsize=8, color="r",
+                        xytext=(-70, -30), textcoords="offset points", fontsize=8, color="r",
                         arrowprops={"arrowstyle": "->", "color": "r"})
     ax.set_xlabel("axial strain (%)")
     ax.set_ylabel("volumetric strain (%), compaction > 0")
