@@ -3,6 +3,7 @@
 // the Mohr-Coulomb fit, the plane-strain conversion, and bad input.
 #include <grainczm/base/exceptions.h>
 #include <grainczm/lab/measurements.h>
+#include <grainczm/lab/report.h>
 #include <grainczm/lab/suite.h>
 
 #include <gtest/gtest.h>

@@ -6,6 +6,7 @@
 #include <grainczm/base/parameter_file.h>
 #include <grainczm/base/process_groups.h>
 #include <grainczm/commands/commands.h>
+#include <grainczm/lab/report.h>
 #include <grainczm/lab/suite.h>
 #include <grainczm/materials/material_library.h>
 #include <grainczm/run/side_by_side.h>
