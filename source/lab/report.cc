@@ -341,8 +341,8 @@ namespace grainczm
               << number(100 * suite.platen_force_tolerance, 2)
               << " %). The stage stopped at Explicit/Maximum cycles per "
                  "stage while cracks still ran, so the stress may stand "
-                 "above the quasi-static peak (by 3–5 % on the factor-2 "
-                 "UCS: doc/validation.md). A higher cycle limit, or "
+                 "above the quasi-static peak (doc/validation.md). A "
+                 "higher cycle limit, or "
                  "triangles (Mesh/Element type), let such a stage settle.\n";
       out << "\n## Cracks at the end of each test\n\nCracked (softening or "
              "broken) interface length by mode, and cracked points by "

@@ -28,8 +28,8 @@ namespace grainczm
         Patterns::Selection("auto|quadrilateral|triangle"),
         "Quadrilaterals (gmsh recombination, every element a quad) or "
         "triangles. auto: quadrilaterals, except in the tests of a suite at "
-        "Suite/Resolution = full, which are meshed with triangles (as "
-        "accurate there and twice as fast: doc/lab.md).");
+        "Suite/Resolution = full, which are meshed with triangles "
+        "(doc/lab.md says why).");
       prm.declare_entry("Elements across a grain",
                         "3",
                         Patterns::Double(0.5),
