@@ -35,6 +35,23 @@ namespace
               << solver.damping_work() << " J/m" << std::endl;
     return std::abs(external - stored) / external;
   }
+  // Newton's static solution of the same model after a platen shortening
+  // of @p strain times the height: the axial stress an explicit stage must
+  // end at.
+  double
+  static_stress(const dealii::Triangulation<2>   &triangulation,
+                const Mesh::GrainMeshData        &data,
+                const Materials::MaterialLibrary &materials,
+                const Model::ModelParameters     &parameters,
+                const double                      strain)
+  {
+    Model::GrainModel<2> model(triangulation, data, materials, parameters);
+    Model::VectorType    u = model.create_vector();
+    model.set_platen_shortening(strain * model.height());
+    EXPECT_TRUE(
+      Solvers::newton_step(model, u, newton_parameters(1e-10, 30)).converged);
+    return model.top_reaction() / model.width();
+  }
   // A 6 x 12 mm gmsh mesh of Voronoi grains (quadrilaterals, 3 across a
   // grain), written to @p name in the test directory; returns its path.
   std::string
@@ -122,7 +139,9 @@ TEST(Explicit, PullingTwoBlocksApartCostsTheLawsWork)
     properties.peak_opening() + properties.mode_I_softening_length();
   const double end = 1.2 * u_res + 2 * f_t / E * specimen.model->height();
   // Slow enough that the release of the blocks' elastic energy after the
-  // peak is quasi-static: the damping takes little.
+  // peak is quasi-static: the damping takes little. (The static corrections
+  // keep to the softening branch: a step that unloaded the interface would
+  // book its elastic energy as damping, stage after stage.)
   Solvers::ExplicitParameters parameters;
   parameters.platen_velocity = 0.002;
   Solvers::ExplicitDynamics<2> solver(*specimen.model, parameters);
@@ -197,16 +216,9 @@ TEST(Explicit, PlatenSpringsTakenImplicitlyLeaveTheStepAndTheEquilibrium)
       false, Model::ModelParameters::PlatenCondition::contact};
     contact.contact_stiffness_factor = contact_factor;
     dealii::Triangulation<2> triangulation;
-    const auto data = Mesh::read_grain_mesh(path, materials, triangulation);
-    // The static solution of the same model.
-    Model::GrainModel<2> static_model(triangulation, data, materials, contact);
-    Model::VectorType    static_u = static_model.create_vector();
-    static_model.set_platen_shortening(strain * static_model.height());
-    EXPECT_TRUE(
-      Solvers::newton_step(static_model, static_u, newton_parameters(1e-10, 30))
-        .converged);
-    const double static_stress =
-      static_model.top_reaction() / static_model.width();
+    const auto   data = Mesh::read_grain_mesh(path, materials, triangulation);
+    const double newton =
+      static_stress(triangulation, data, materials, contact, strain);
 
     Model::GrainModel<2>        model(triangulation, data, materials, contact);
     Solvers::ExplicitParameters parameters;
@@ -219,9 +231,9 @@ TEST(Explicit, PlatenSpringsTakenImplicitlyLeaveTheStepAndTheEquilibrium)
     std::cout << "contact factor " << contact_factor << ": "
               << solver.time_step_report() << "; "
               << result.moving_steps + result.cycling_steps << " steps; stress "
-              << stress << " Pa against Newton's " << static_stress << " Pa"
+              << stress << " Pa against Newton's " << newton << " Pa"
               << std::endl;
-    EXPECT_NEAR(stress, static_stress, 1e-3 * std::abs(static_stress));
+    EXPECT_NEAR(stress, newton, 1e-3 * std::abs(newton));
     EXPECT_LT(energy_balance_error(model, solver), 0.01);
     return solver.time_step();
   };
@@ -304,4 +316,46 @@ TEST(Explicit, LocalDampingShortensTheStableStep)
   // Grown from 1e-6 m beyond 1 m, or overflowed (inf, nan).
   EXPECT_FALSE(amplitude_after(1.02 * limit) < 1.);
   EXPECT_FALSE(amplitude_after(0.8 * 2 / std::sqrt(k / m)) < 1.);
+}
+
+// A stage of a Voronoi specimen between contact platens, cycled to a tight
+// tolerance: with static corrections it ends in the static equilibrium of
+// Newton's solution of the same model (closer than local damping alone
+// gets), in fewer cycles, and with the energy balance closed (the
+// corrections' released energy booked as damping).
+TEST(Explicit, StaticCorrectionsReachNewtonsEquilibriumInFewerCycles)
+{
+  const auto             materials = rock(2.3e5);
+  const std::string      path      = voronoi_mesh(materials, "corrections.msh");
+  const double           strain    = 1e-5;
+  Model::ModelParameters contact{
+    false, Model::ModelParameters::PlatenCondition::contact};
+  dealii::Triangulation<2> triangulation;
+  const auto   data = Mesh::read_grain_mesh(path, materials, triangulation);
+  const double newton =
+    static_stress(triangulation, data, materials, contact, strain);
+  const auto run = [&](const bool corrections) {
+    Model::GrainModel<2>        model(triangulation, data, materials, contact);
+    Solvers::ExplicitParameters parameters;
+    parameters.static_corrections   = corrections;
+    parameters.unbalanced_tolerance = 1e-8;
+    parameters.max_cycles           = 500000;
+    Solvers::ExplicitDynamics<2> solver(model, parameters);
+    const auto result = solver.run_stage(strain * model.height());
+    EXPECT_TRUE(result.equilibrated) << "ratio " << result.unbalanced_ratio;
+    const double stress = model.top_reaction() / model.width();
+    std::cout << "static corrections " << corrections << ": "
+              << result.cycling_steps << " cycles, " << result.corrections_kept
+              << " of " << result.corrections_tried
+              << " corrections kept; stress " << stress
+              << " Pa against Newton's " << newton << " Pa" << std::endl;
+    EXPECT_NEAR(stress, newton, (corrections ? 1e-4 : 1e-3) * std::abs(newton));
+    EXPECT_LT(std::abs(energy_balance_error(model, solver)), 0.01);
+    return result;
+  };
+  const auto damped    = run(false);
+  const auto corrected = run(true);
+  EXPECT_EQ(damped.corrections_tried, 0u);
+  EXPECT_GE(corrected.corrections_kept, 1u);
+  EXPECT_LT(corrected.cycling_steps, 0.7 * damped.cycling_steps);
 }

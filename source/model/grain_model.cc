@@ -1030,9 +1030,21 @@ namespace grainczm
     double
     GrainModel<dim>::held_damage_of(const unsigned int index) const
     {
+      if (hold_committed_damage)
+        return points[index].committed.max_damage;
       return point_integration ?
                point_integration->held_damage(index, points[index]) :
                -1.;
+    }
+
+    template <int dim>
+    void
+    GrainModel<dim>::assemble_secant_tangent(const VectorType &u)
+    {
+      hold_committed_damage = true;
+      assemble(u, true);
+      hold_committed_damage = false;
+      assemble(u, false);
     }
 
     template <int dim>
@@ -1129,6 +1141,28 @@ namespace grainczm
     GrainModel<dim>::trial_dissipation_increment() const
     {
       return sum(trial_dissipation_local);
+    }
+
+    template <int dim>
+    bool
+    GrainModel<dim>::trial_unloads_a_softening_point() const
+    {
+      // A relative shortening of the jump below round-off is not unloading.
+      constexpr double tolerance = 1e-6;
+      bool             unloads   = false;
+      for (const unsigned int index : owned_points)
+        {
+          const auto  &point  = points[index];
+          const double damage = point.committed.max_damage;
+          if (damage > 0 && damage < 1 &&
+              point.trial_jump.norm() <
+                (1 - tolerance) * point.committed_jump.norm())
+            {
+              unloads = true;
+              break;
+            }
+        }
+      return Utilities::MPI::logical_or(unloads, communicator);
     }
 
     template <int dim>

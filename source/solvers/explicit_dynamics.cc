@@ -4,6 +4,7 @@
 #include <grainczm/base/exceptions.h>
 #include <grainczm/model/vector_entries.h>
 #include <grainczm/solvers/explicit_dynamics.h>
+#include <grainczm/solvers/static_correction.h>
 
 #include <Epetra_Map.h>
 #include <boost/archive/binary_iarchive.hpp>
@@ -119,6 +120,24 @@ namespace grainczm
                         "The fall of the axial stress within a stage, as "
                         "a fraction of its starting stress, above which "
                         "Peak refinements takes it again in halves [-].");
+      prm.declare_entry(
+        "Static corrections",
+        "true",
+        Patterns::Bool(),
+        "While a stage cycles, Newton steps toward its static equilibrium "
+        "with the secant tangent and algebraic multigrid: the first when "
+        "the platens stop, then every Static correction interval cycles; "
+        "a step is kept only if it lowers the unbalanced ratio and unloads "
+        "no softening interface point, and after "
+        "one that does not the next waits twice as long. They settle the "
+        "slow modes that local damping takes many wave transits to settle, "
+        "and are tried only in a stage after one that ended in equilibrium "
+        "(not in a crack run) (doc/explicit.md).");
+      prm.declare_entry("Static correction interval",
+                        "1000",
+                        Patterns::Integer(1),
+                        "Cycles between two static corrections of a stage "
+                        "[-].");
       prm.declare_entry("Maximum cycles per stage",
                         "20000",
                         Patterns::Integer(1),
@@ -150,6 +169,8 @@ namespace grainczm
       platen_force_tolerance    = prm.get_double("Platen force tolerance");
       peak_refinements          = prm.get_integer("Peak refinements");
       peak_drop                 = prm.get_double("Peak drop");
+      static_corrections        = prm.get_bool("Static corrections");
+      correction_interval       = prm.get_integer("Static correction interval");
       prm.leave_subsection();
       if (!(time_step_safety > 0))
         throw InputError("Explicit/Time step safety factor must be > 0 "
@@ -196,6 +217,87 @@ namespace grainczm
       if (parameters.nodal_mass_scaling > 0)
         scale_nodal_masses();
       update_time_step();
+      if (parameters.static_corrections)
+        corrector = std::make_unique<StaticCorrection<dim>>(model);
+    }
+
+    namespace
+    {
+      /// Secant steps of one static correction at most.
+      constexpr unsigned int max_secant_steps = 5;
+    } // namespace
+
+    template <int dim>
+    ExplicitDynamics<dim>::~ExplicitDynamics() = default;
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::assembled_unbalanced_ratio() const
+    {
+      const double *force = model.right_hand_side().trilinos_vector()[0];
+      double        sum   = 0;
+      for (unsigned int i = 0; i < free_mask.size(); ++i)
+        sum += free_mask[i] * std::abs(force[i]);
+      const auto   boundary_local = model.local_boundary_force_sums();
+      const double local[3]       = {sum,
+                                     boundary_local.first,
+                                     boundary_local.second};
+      double       global[3];
+      dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 3),
+                                  model.get_communicator(),
+                                  dealii::ArrayView<double>(global, 3));
+      const double boundary = global[2] > 0 ? global[1] / global[2] : 0.;
+      return boundary > 0 && n_free > 0 ? global[0] / n_free / boundary : 0.;
+    }
+
+    template <int dim>
+    bool
+    ExplicitDynamics<dim>::correct_statically()
+    {
+      // The histories committed at u, as the next step would commit them,
+      // so that the energies before the step belong to one state.
+      model.assemble_and_commit(u);
+      const double balance_before =
+        model.external_work() -
+        (model.grain_energy(u) + model.interface_work() + last_kinetic +
+         damping_energy);
+      // A step whose interfaces dissipate (damage grows, friction slides)
+      // found the equilibrium of the damage it held, not of the one it
+      // led to: the next secant step goes on from there.
+      double       ratio = -1.;
+      unsigned int kept  = 0;
+      for (; kept < max_secant_steps; ++kept)
+        {
+          const double next = corrector->try_step(u, [this]() {
+            return assembled_unbalanced_ratio();
+          });
+          if (!(next >= 0))
+            break;
+          ratio                 = next;
+          const bool dissipated = model.trial_dissipation_increment() > 0.;
+          model.assemble_and_commit(u);
+          if (!dissipated)
+            {
+              ++kept;
+              break;
+            }
+        }
+      if (kept == 0)
+        return false;
+      // The steps reach a state the cycles would have settled to: the
+      // motion is dropped, and the energy released on the way (the work of
+      // the out-of-balance force, and the kinetic energy) is booked as the
+      // damping's, so that the balance stays closed.
+      velocity     = 0.;
+      last_kinetic = 0.;
+      damping_energy +=
+        model.external_work() -
+        (model.grain_energy(u) + model.interface_work() + damping_energy) -
+        balance_before;
+      last_ratio = ratio;
+      // The step may have closed interfaces further (Bandis stiffening).
+      update_time_step();
+      return true;
     }
 
     template <int dim>
@@ -474,9 +576,25 @@ namespace grainczm
       model.set_platen_shortening(platen);
       model.apply_boundary_values(u);
       result.moving_steps = n_moving;
+      // Static corrections: at the first cycle, then after each interval,
+      // which doubles after a step that was not kept.
+      unsigned int next_correction = 0, wait = parameters.correction_interval;
+      if (corrector)
+        corrector->start_stage();
       if (parameters.staged)
         while (result.cycling_steps < parameters.max_cycles)
           {
+            if (corrector && last_stage_equilibrated &&
+                result.cycling_steps == next_correction &&
+                !(last_ratio < parameters.unbalanced_tolerance))
+              {
+                ++result.corrections_tried;
+                if (correct_statically())
+                  ++result.corrections_kept;
+                else
+                  wait *= 2;
+                next_correction += wait;
+              }
             step(0.);
             ++result.cycling_steps;
             const bool ratio_met = last_ratio < parameters.unbalanced_tolerance;
@@ -515,6 +633,7 @@ namespace grainczm
         (!parameters.staged || parameters.platen_force_tolerance == 0. ||
          std::abs(result.platen_force_difference) <
            parameters.platen_force_tolerance);
+      last_stage_equilibrated = result.equilibrated;
       return result;
     }
 
@@ -606,8 +725,8 @@ namespace grainczm
       const std::vector<double>       displacement = Model::owned_entries(u),
                                 v = Model::owned_entries(velocity);
       archive << displacement << v << dt << current_time << platen
-              << damping_energy << last_ratio << last_kinetic << steps
-              << report;
+              << damping_energy << last_ratio << last_kinetic << steps << report
+              << last_stage_equilibrated;
     }
 
     template <int dim>
@@ -620,7 +739,8 @@ namespace grainczm
         {
           boost::archive::binary_iarchive archive(in);
           archive >> displacement >> v >> dt >> current_time >> platen >>
-            damping_energy >> last_ratio >> last_kinetic >> steps >> report;
+            damping_energy >> last_ratio >> last_kinetic >> steps >> report >>
+            last_stage_equilibrated;
         }
       catch (const std::exception &error)
         {

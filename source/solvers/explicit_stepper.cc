@@ -154,6 +154,11 @@ namespace grainczm
           details << "  steps " << result.moving_steps << " + "
                   << result.cycling_steps << " cycles, unbalanced "
                   << result.unbalanced_ratio
+                  << (result.corrections_tried > 0 ?
+                        ", corrections " +
+                          std::to_string(result.corrections_kept) + "/" +
+                          std::to_string(result.corrections_tried) :
+                        std::string())
                   << (result.equilibrated ?
                         "" :
                         ", platen forces " +

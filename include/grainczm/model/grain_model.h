@@ -261,6 +261,15 @@ namespace grainczm
       void
       assemble(const VectorType &u, const bool with_tangent);
 
+      /**
+       * The tangent at @p u with every interface point's damage held at its
+       * committed value (the secant of the softening, positive where the
+       * law's own tangent is not), then assemble(u, false): the residual and
+       * the trial states are the law's.
+       */
+      void
+      assemble_secant_tangent(const VectorType &u);
+
       const MatrixType &
       tangent() const;
       const VectorType &
@@ -455,6 +464,12 @@ namespace grainczm
        */
       double
       trial_dissipation_increment() const;
+
+      /// Whether the last assembled state unloads an interface point that
+      /// is softening (0 < D < 1): its jump shorter than the committed one
+      /// (collective).
+      bool
+      trial_unloads_a_softening_point() const;
 
       /**
        * Energy released from the committed state to the last assembled
@@ -651,6 +666,8 @@ namespace grainczm
       /// integrates it.
       double
       held_damage_of(const unsigned int index) const;
+      /// assemble_secant_tangent() is assembling.
+      bool hold_committed_damage = false;
 
       /// grain_stiffness by node blocks, for the residual's K_grains u.
       NodeBlockStiffness<dim> grain_blocks;

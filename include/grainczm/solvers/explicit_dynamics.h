@@ -9,6 +9,7 @@
 #include <array>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,9 @@ namespace grainczm
 {
   namespace Solvers
   {
+    template <int dim>
+    class StaticCorrection;
+
     /// Subsection "Explicit": the damped central-difference solver.
     struct ExplicitParameters
     {
@@ -49,6 +53,11 @@ namespace grainczm
       unsigned int peak_refinements = 0;
       /// The fall within such a stage, of its starting stress [-].
       double peak_drop = 0.05;
+      /// Newton steps toward a stage's equilibrium while it cycles
+      /// (StaticCorrection).
+      bool static_corrections = true;
+      /// Cycles between two of them (doubled after one not kept) [-].
+      unsigned int correction_interval = 1000;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -66,6 +75,8 @@ namespace grainczm
       double platen_force_difference = 0.;
       /// give_up() said so: the stage did not finish.
       bool abandoned = false;
+      /// Static corrections tried and kept.
+      unsigned int corrections_tried = 0, corrections_kept = 0;
     };
 
     /**
@@ -85,6 +96,7 @@ namespace grainczm
     public:
       ExplicitDynamics(Model::GrainModel<dim>   &model,
                        const ExplicitParameters &parameters);
+      ~ExplicitDynamics();
 
       /// The largest stable step of central differences for the highest
       /// frequency squared @p omega_max_squared: 2 / omega_max, and with
@@ -151,6 +163,15 @@ namespace grainczm
       update_time_step();
       void
       scale_nodal_masses();
+      /// One static correction (StaticCorrection::try_step()); if it is
+      /// kept, the velocities are zeroed, its energy is booked as damping
+      /// and Delta t is estimated anew. Returns whether it was kept
+      /// (collective).
+      bool
+      correct_statically();
+      /// The mean unbalanced-force ratio of the last assemble() (collective).
+      double
+      assembled_unbalanced_ratio() const;
       /// (top - bottom platen force) / their mean; 0 without load.
       /// Collective.
       double
@@ -175,6 +196,11 @@ namespace grainczm
       /// Velocity and displacement of each platen spring's DoF before the
       /// step (scratch of step()).
       std::vector<std::array<double, 2>> spring_start;
+      /// The static corrections; nullptr if they are off.
+      std::unique_ptr<StaticCorrection<dim>> corrector;
+      /// Whether the last stage ended in equilibrium: only then may the
+      /// next one be corrected statically.
+      bool last_stage_equilibrated = true;
     };
   } // namespace Solvers
 } // namespace grainczm
