@@ -232,6 +232,18 @@ namespace grainczm
 
     template <int dim>
     double
+    ExplicitDynamics<dim>::ratio_of_sums(const double unbalanced,
+                                         const double boundary,
+                                         const double loaded) const
+    {
+      const double mean_boundary = loaded > 0 ? boundary / loaded : 0.;
+      return mean_boundary > 0 && n_free > 0 ?
+               unbalanced / n_free / mean_boundary :
+               0.;
+    }
+
+    template <int dim>
+    double
     ExplicitDynamics<dim>::assembled_unbalanced_ratio() const
     {
       const double *force = model.right_hand_side().trilinos_vector()[0];
@@ -246,8 +258,7 @@ namespace grainczm
       dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 3),
                                   model.get_communicator(),
                                   dealii::ArrayView<double>(global, 3));
-      const double boundary = global[2] > 0 ? global[1] / global[2] : 0.;
-      return boundary > 0 && n_free > 0 ? global[0] / n_free / boundary : 0.;
+      return ratio_of_sums(global[0], global[1], global[2]);
     }
 
     template <int dim>
@@ -521,9 +532,7 @@ namespace grainczm
                                   dealii::ArrayView<double>(global, 5));
       double kinetic_energy = global[1];
       damping_energy += global[2];
-      const double boundary = global[4] > 0 ? global[3] / global[4] : 0.;
-      last_ratio =
-        boundary > 0 && n_free > 0 ? global[0] / n_free / boundary : 0.;
+      last_ratio = ratio_of_sums(global[0], global[3], global[4]);
       // Kinetic damping: at a peak of the kinetic energy the motion is
       // stopped; the energy taken out counts as damping.
       if (parameters.damping == ExplicitParameters::Damping::kinetic &&

@@ -169,6 +169,13 @@ namespace grainczm
       /// (collective).
       bool
       correct_statically();
+      /// The mean unbalanced-force ratio from the global sums of |f| over
+      /// the free DoFs, of the boundary forces' magnitudes and of the
+      /// loaded DoFs.
+      double
+      ratio_of_sums(const double unbalanced,
+                    const double boundary,
+                    const double loaded) const;
       /// The mean unbalanced-force ratio of the last assemble() (collective).
       double
       assembled_unbalanced_ratio() const;
