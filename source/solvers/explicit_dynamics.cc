@@ -133,6 +133,18 @@ namespace grainczm
         "slow modes that local damping takes many wave transits to settle, "
         "and are tried only in a stage after one that ended in equilibrium "
         "(not in a crack run) (doc/explicit.md).");
+      prm.declare_entry(
+        "Elastic jumps",
+        "true",
+        Patterns::Bool(),
+        "With Static corrections, a stage after one that ended in "
+        "equilibrium first moves the platens at once by as much of its "
+        "travel as keeps the specimen elastic (all of it, or short of "
+        "where the first interface point would dissipate) and takes the "
+        "specimen to the static equilibrium there; kept only if no "
+        "interface point dissipates on the way (no damage grows, nothing "
+        "slides). The rest of the travel moves at the platen velocity "
+        "(doc/explicit.md).");
       prm.declare_entry("Static correction interval",
                         "1000",
                         Patterns::Integer(1),
@@ -170,6 +182,7 @@ namespace grainczm
       peak_refinements          = prm.get_integer("Peak refinements");
       peak_drop                 = prm.get_double("Peak drop");
       static_corrections        = prm.get_bool("Static corrections");
+      elastic_jumps             = prm.get_bool("Elastic jumps");
       correction_interval       = prm.get_integer("Static correction interval");
       prm.leave_subsection();
       if (!(time_step_safety > 0))
@@ -225,6 +238,12 @@ namespace grainczm
     {
       /// Secant steps of one static correction at most.
       constexpr unsigned int max_secant_steps = 5;
+      /// Bisections for the fraction of a stage's travel that stays elastic,
+      /// the share of it an elastic jump takes, and the smallest share
+      /// worth a jump [-].
+      constexpr unsigned int jump_bisections = 8;
+      constexpr double       jump_margin     = 0.9;
+      constexpr double       smallest_jump   = 0.1;
     } // namespace
 
     template <int dim>
@@ -262,16 +281,40 @@ namespace grainczm
     }
 
     template <int dim>
+    double
+    ExplicitDynamics<dim>::energy_balance() const
+    {
+      return model.external_work() -
+             (model.grain_energy(u) + model.interface_work() + last_kinetic +
+              damping_energy);
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::settle_after_static_steps(
+      const double balance_before,
+      const double ratio)
+    {
+      // The steps reach a state the cycles would have settled to: the
+      // motion is dropped, and the energy released on the way (the work of
+      // the out-of-balance force, and the kinetic energy) is booked as the
+      // damping's, so that the balance stays closed.
+      velocity     = 0.;
+      last_kinetic = 0.;
+      damping_energy += energy_balance() - balance_before;
+      last_ratio = ratio;
+      // The steps may have closed interfaces further (Bandis stiffening).
+      update_time_step();
+    }
+
+    template <int dim>
     bool
     ExplicitDynamics<dim>::correct_statically()
     {
       // The histories committed at u, as the next step would commit them,
       // so that the energies before the step belong to one state.
       model.assemble_and_commit(u);
-      const double balance_before =
-        model.external_work() -
-        (model.grain_energy(u) + model.interface_work() + last_kinetic +
-         damping_energy);
+      const double balance_before = energy_balance();
       // A step whose interfaces dissipate (damage grows, friction slides)
       // found the equilibrium of the damage it held, not of the one it
       // led to: the next secant step goes on from there.
@@ -295,20 +338,99 @@ namespace grainczm
         }
       if (kept == 0)
         return false;
-      // The steps reach a state the cycles would have settled to: the
-      // motion is dropped, and the energy released on the way (the work of
-      // the out-of-balance force, and the kinetic energy) is booked as the
-      // damping's, so that the balance stays closed.
-      velocity     = 0.;
-      last_kinetic = 0.;
-      damping_energy +=
-        model.external_work() -
-        (model.grain_energy(u) + model.interface_work() + damping_energy) -
-        balance_before;
-      last_ratio = ratio;
-      // The step may have closed interfaces further (Bandis stiffening).
-      update_time_step();
+      settle_after_static_steps(balance_before, ratio);
       return true;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::secant_steps_to_rest(const bool from_a_guess)
+    {
+      double ratio = -1.;
+      for (unsigned int s = 0; s < max_secant_steps; ++s)
+        {
+          const double next = corrector->try_step(
+            u,
+            [this]() { return assembled_unbalanced_ratio(); },
+            from_a_guess && s == 0);
+          if (!(next >= 0))
+            break;
+          ratio = next;
+          if (ratio < parameters.unbalanced_tolerance)
+            break;
+        }
+      return ratio;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::jump_elastically(const double increment)
+    {
+      model.assemble_and_commit(u);
+      const double            balance_before = energy_balance();
+      const Model::VectorType start(u);
+      const double            platen_start = platen;
+      const auto              put_platen   = [&](const double fraction) {
+        platen = platen_start + fraction * increment;
+        model.set_platen_shortening(platen);
+      };
+      // Every trial is measured from the committed state at the stage's
+      // start: dissipation anywhere between it and the trial shows.
+      const auto elastic = [&](const double ratio) {
+        return ratio >= 0 && !(model.trial_dissipation_increment() > 0.);
+      };
+      // The whole travel, from a guess: the state scaled with the load, as
+      // an elastic specimen loaded from rest deforms (from rest, a uniform
+      // axial strain), so that the residual the first step meets is
+      // spread over the specimen, not only where the platens moved.
+      put_platen(1.);
+      if (platen_start != 0.)
+        u *= platen / platen_start;
+      else
+        model.homogeneous_compression(platen, u);
+      model.apply_boundary_values(u);
+      double fraction = 1.;
+      double ratio    = secant_steps_to_rest(true);
+      if (!elastic(ratio) && ratio >= 0)
+        {
+          // Where along the way the first point would dissipate: the states
+          // between the start and the whole travel's, interpolated, each a
+          // residual's cost, bisected; the stage then jumps to somewhat
+          // short of it and settles there.
+          const Model::VectorType end(u);
+          const auto              interpolated = [&](const double x) {
+            u = end;
+            u.sadd(x, 1. - x, start);
+            put_platen(x);
+            model.apply_boundary_values(u);
+            model.assemble(u, false);
+            return !(model.trial_dissipation_increment() > 0.);
+          };
+          double below = 0., above = 1.;
+          for (unsigned int b = 0; b < jump_bisections; ++b)
+            {
+              const double middle                    = 0.5 * (below + above);
+              (interpolated(middle) ? below : above) = middle;
+            }
+          fraction = jump_margin * below;
+          ratio    = -1.;
+          if (fraction >= smallest_jump)
+            {
+              interpolated(fraction);
+              ratio = secant_steps_to_rest(true);
+            }
+        }
+      if (!elastic(ratio))
+        {
+          u = start;
+          put_platen(0.);
+          model.apply_boundary_values(u);
+          model.assemble(u, false);
+          return 0.;
+        }
+      model.assemble_and_commit(u);
+      settle_after_static_steps(balance_before, ratio);
+      return fraction;
     }
 
     template <int dim>
@@ -556,14 +678,31 @@ namespace grainczm
                                      const ProgressReport        &progress,
                                      const std::function<bool()> &give_up)
     {
-      StageResult result;
+      StageResult  result;
+      const double target = platen + increment;
+      // The hierarchy of the stage's static steps is built at its start.
+      if (corrector)
+        corrector->start_stage();
+      // The stage's travel, or the part of it that is elastic, in one
+      // static jump; the rest at the platen velocity.
+      // A point on its damage surface softens further as the loading goes
+      // on: such a stage is not elastic from its start.
+      if (corrector && parameters.elastic_jumps && parameters.staged &&
+          last_stage_equilibrated && !model.some_point_on_its_damage_surface())
+        result.jumped = jump_elastically(increment);
       // Whole steps at (about) the platen velocity; if Delta t changed on
       // the way the platen is put on the target at the end.
-      const double       target   = platen + increment;
-      const double       distance = std::abs(increment);
-      const unsigned int n_moving = std::max(
-        1., std::ceil(distance / (parameters.platen_velocity * dt) - 1e-9));
-      const double speed = increment / (n_moving * dt);
+      const double       distance = std::abs(target - platen);
+      const unsigned int n_moving =
+        result.jumped == 1. ?
+          0 :
+          std::max(1.,
+                   std::ceil(distance / (parameters.platen_velocity * dt) -
+                             1e-9));
+      const double speed =
+        n_moving == 0 ?
+          0. :
+          (result.jumped > 0 ? target - platen : increment) / (n_moving * dt);
       // The progress line is asked now and then: it reads the clock.
       constexpr unsigned int report_every = 256;
       const auto             ratio_text   = [&]() {
@@ -588,8 +727,6 @@ namespace grainczm
       // Static corrections: at the first cycle, then after each interval,
       // which doubles after a step that was not kept.
       unsigned int next_correction = 0, wait = parameters.correction_interval;
-      if (corrector)
-        corrector->start_stage();
       if (parameters.staged)
         while (result.cycling_steps < parameters.max_cycles)
           {
