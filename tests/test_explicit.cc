@@ -144,6 +144,7 @@ TEST(Explicit, PullingTwoBlocksApartCostsTheLawsWork)
   // book its elastic energy as damping, stage after stage.)
   Solvers::ExplicitParameters parameters;
   parameters.platen_velocity = 0.002;
+  parameters.elastic_jumps   = true;
   Solvers::ExplicitDynamics<2> solver(*specimen.model, parameters);
   const unsigned int           n_stages = 50;
   // The stages before the peak are elastic and taken in one jump each; a
@@ -391,6 +392,7 @@ TEST(Explicit, ElasticJumpsTakeAnElasticStageWithoutMovingSteps)
   const auto data = Mesh::read_grain_mesh(path, materials, triangulation);
   Model::GrainModel<2>        model(triangulation, data, materials, contact);
   Solvers::ExplicitParameters parameters;
+  parameters.elastic_jumps        = true;
   parameters.unbalanced_tolerance = 1e-8;
   parameters.max_cycles           = 500000;
   Solvers::ExplicitDynamics<2> solver(model, parameters);

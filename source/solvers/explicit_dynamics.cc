@@ -135,7 +135,7 @@ namespace grainczm
         "(not in a crack run) (doc/explicit.md).");
       prm.declare_entry(
         "Elastic jumps",
-        "true",
+        "false",
         Patterns::Bool(),
         "With Static corrections, a stage after one that ended in "
         "equilibrium first moves the platens at once by as much of its "
@@ -143,8 +143,10 @@ namespace grainczm
         "where the first interface point would dissipate) and takes the "
         "specimen to the static equilibrium there; kept only if no "
         "interface point dissipates on the way (no damage grows, nothing "
-        "slides). The rest of the travel moves at the platen velocity "
-        "(doc/explicit.md).");
+        "slides). The rest of the travel moves at the platen velocity. Off "
+        "by default: sliding at the platens is not yet counted, and on a "
+        "confined specimen a jump can end where the platen friction does "
+        "not settle (doc/explicit.md).");
       prm.declare_entry("Static correction interval",
                         "1000",
                         Patterns::Integer(1),

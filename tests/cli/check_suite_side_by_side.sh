@@ -14,7 +14,7 @@ output=$(OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
   fail "the suite failed: $output"
 # Each group shows its test's progress as plain lines that name the test.
 for expected in "(ucs) on process 0" "(biaxial_10MPa) on process 1" "(brazilian) on process 0" \
-  "test 1 of 3 (ucs): stage 2 of" "test 2 of 3 (biaxial_10MPa): stage 2 of"; do
+  "test 1 of 3 (ucs): stage 1 of" "test 2 of 3 (biaxial_10MPa): stage 1 of"; do
   grep -qF "$expected" <<< "$output" || fail "no '$expected' in: $output"
 done
 for test in ucs biaxial_10MPa brazilian; do

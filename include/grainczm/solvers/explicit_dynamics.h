@@ -59,8 +59,10 @@ namespace grainczm
       /// Cycles between two of them (doubled after one not kept) [-].
       unsigned int correction_interval = 1000;
       /// A stage whose travel is elastic taken in static steps instead of
-      /// moving steps (ExplicitDynamics::jump_elastically()).
-      bool elastic_jumps = true;
+      /// moving steps (ExplicitDynamics::jump_elastically()); off by
+      /// default until sliding at the platens counts as dissipation
+      /// (doc/explicit.md).
+      bool elastic_jumps = false;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
