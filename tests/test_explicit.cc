@@ -144,25 +144,10 @@ TEST(Explicit, PullingTwoBlocksApartCostsTheLawsWork)
   // book its elastic energy as damping, stage after stage.)
   Solvers::ExplicitParameters parameters;
   parameters.platen_velocity = 0.002;
-  parameters.elastic_jumps   = true;
   Solvers::ExplicitDynamics<2> solver(*specimen.model, parameters);
   const unsigned int           n_stages = 50;
-  // The stages before the peak are elastic and taken in one jump each; a
-  // jump dissipates nothing, so none is kept while the interface softens.
-  unsigned int jumped = 0;
   for (unsigned int stage = 0; stage < n_stages; ++stage)
-    {
-      const double dissipated_before = specimen.model->dissipated_energy();
-      const auto   result            = solver.run_stage(-end / n_stages);
-      if (result.jumped > 0)
-        {
-          ++jumped;
-          EXPECT_EQ(specimen.model->dissipated_energy(), dissipated_before)
-            << "stage " << stage;
-        }
-    }
-  std::cout << jumped << " of " << n_stages << " stages jumped" << std::endl;
-  EXPECT_GE(jumped, 1u);
+    solver.run_stage(-end / n_stages);
   const double law_work = (std::exp(2.) - 2 * std::exp(1.)) * f_t * f_t / k_n +
                           CohesiveLaw::SofteningFunction::integral * f_t *
                             properties.mode_I_softening_length();
@@ -352,9 +337,7 @@ TEST(Explicit, StaticCorrectionsReachNewtonsEquilibriumInFewerCycles)
   const auto run = [&](const bool corrections) {
     Model::GrainModel<2>        model(triangulation, data, materials, contact);
     Solvers::ExplicitParameters parameters;
-    parameters.static_corrections = corrections;
-    // The corrections while the stage cycles, not its travel in one jump.
-    parameters.elastic_jumps        = false;
+    parameters.static_corrections   = corrections;
     parameters.unbalanced_tolerance = 1e-8;
     parameters.max_cycles           = 500000;
     Solvers::ExplicitDynamics<2> solver(model, parameters);
@@ -375,41 +358,4 @@ TEST(Explicit, StaticCorrectionsReachNewtonsEquilibriumInFewerCycles)
   EXPECT_EQ(damped.corrections_tried, 0u);
   EXPECT_GE(corrected.corrections_kept, 1u);
   EXPECT_LT(corrected.cycling_steps, 0.7 * damped.cycling_steps);
-}
-
-// An elastic stage taken as one jump: the platens moved by the stage's
-// travel at once and the specimen taken to the static equilibrium there.
-// Nothing dissipates on the way, so the jump is kept: no moving steps, the
-// stress of Newton's static solution, and the energy balance closed.
-TEST(Explicit, ElasticJumpsTakeAnElasticStageWithoutMovingSteps)
-{
-  const auto             materials = rock(2.3e5);
-  const std::string      path      = voronoi_mesh(materials, "jumps.msh");
-  const double           strain    = 1e-5;
-  Model::ModelParameters contact{
-    false, Model::ModelParameters::PlatenCondition::contact};
-  dealii::Triangulation<2> triangulation;
-  const auto data = Mesh::read_grain_mesh(path, materials, triangulation);
-  Model::GrainModel<2>        model(triangulation, data, materials, contact);
-  Solvers::ExplicitParameters parameters;
-  parameters.elastic_jumps        = true;
-  parameters.unbalanced_tolerance = 1e-8;
-  parameters.max_cycles           = 500000;
-  Solvers::ExplicitDynamics<2> solver(model, parameters);
-  for (unsigned int stage = 1; stage <= 2; ++stage)
-    {
-      const auto   result = solver.run_stage(strain * model.height());
-      const double newton =
-        static_stress(triangulation, data, materials, contact, stage * strain);
-      const double stress = model.top_reaction() / model.width();
-      std::cout << "stage " << stage << ": jumped " << result.jumped << ", "
-                << result.moving_steps << " + " << result.cycling_steps
-                << " steps; stress " << stress << " Pa against Newton's "
-                << newton << " Pa" << std::endl;
-      EXPECT_EQ(result.jumped, 1.);
-      EXPECT_EQ(result.moving_steps, 0u);
-      EXPECT_TRUE(result.equilibrated) << "ratio " << result.unbalanced_ratio;
-      EXPECT_NEAR(stress, newton, 1e-4 * std::abs(newton));
-      EXPECT_LT(std::abs(energy_balance_error(model, solver)), 0.01);
-    }
 }

@@ -1166,20 +1166,6 @@ namespace grainczm
     }
 
     template <int dim>
-    bool
-    GrainModel<dim>::some_point_on_its_damage_surface() const
-    {
-      bool on_surface = false;
-      for (const unsigned int index : owned_points)
-        if (points[index].committed.on_damage_surface)
-          {
-            on_surface = true;
-            break;
-          }
-      return Utilities::MPI::logical_or(on_surface, communicator);
-    }
-
-    template <int dim>
     double
     GrainModel<dim>::trial_energy_release() const
     {

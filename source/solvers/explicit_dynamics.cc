@@ -133,20 +133,6 @@ namespace grainczm
         "slow modes that local damping takes many wave transits to settle, "
         "and are tried only in a stage after one that ended in equilibrium "
         "(not in a crack run) (doc/explicit.md).");
-      prm.declare_entry(
-        "Elastic jumps",
-        "false",
-        Patterns::Bool(),
-        "With Static corrections, a stage after one that ended in "
-        "equilibrium first moves the platens at once by as much of its "
-        "travel as keeps the specimen elastic (all of it, or short of "
-        "where the first interface point would dissipate) and takes the "
-        "specimen to the static equilibrium there; kept only if no "
-        "interface point dissipates on the way (no damage grows, nothing "
-        "slides). The rest of the travel moves at the platen velocity. Off "
-        "by default: sliding at the platens is not yet counted, and on a "
-        "confined specimen a jump can end where the platen friction does "
-        "not settle (doc/explicit.md).");
       prm.declare_entry("Static correction interval",
                         "1000",
                         Patterns::Integer(1),
@@ -184,7 +170,6 @@ namespace grainczm
       peak_refinements          = prm.get_integer("Peak refinements");
       peak_drop                 = prm.get_double("Peak drop");
       static_corrections        = prm.get_bool("Static corrections");
-      elastic_jumps             = prm.get_bool("Elastic jumps");
       correction_interval       = prm.get_integer("Static correction interval");
       prm.leave_subsection();
       if (!(time_step_safety > 0))
@@ -516,31 +501,14 @@ namespace grainczm
                                      const ProgressReport        &progress,
                                      const std::function<bool()> &give_up)
     {
-      StageResult  result;
-      const double target = platen + increment;
-      // The hierarchy of the stage's static steps is built at its start.
-      if (corrector)
-        corrector->start_stage();
-      // The stage's travel, or the part of it that is elastic, in one
-      // static jump; the rest at the platen velocity.
-      // A point on its damage surface softens further as the loading goes
-      // on: such a stage is not elastic from its start.
-      if (corrector && parameters.elastic_jumps && parameters.staged &&
-          last_stage_equilibrated && !model.some_point_on_its_damage_surface())
-        result.jumped = jump_elastically(increment);
+      StageResult result;
       // Whole steps at (about) the platen velocity; if Delta t changed on
       // the way the platen is put on the target at the end.
-      const double       distance = std::abs(target - platen);
-      const unsigned int n_moving =
-        result.jumped == 1. ?
-          0 :
-          std::max(1.,
-                   std::ceil(distance / (parameters.platen_velocity * dt) -
-                             1e-9));
-      const double speed =
-        n_moving == 0 ?
-          0. :
-          (result.jumped > 0 ? target - platen : increment) / (n_moving * dt);
+      const double       target   = platen + increment;
+      const double       distance = std::abs(increment);
+      const unsigned int n_moving = std::max(
+        1., std::ceil(distance / (parameters.platen_velocity * dt) - 1e-9));
+      const double speed = increment / (n_moving * dt);
       // The progress line is asked now and then: it reads the clock.
       constexpr unsigned int report_every = 256;
       const auto             ratio_text   = [&]() {
@@ -565,6 +533,8 @@ namespace grainczm
       // Static corrections: at the first cycle, then after each interval,
       // which doubles after a step that was not kept.
       unsigned int next_correction = 0, wait = parameters.correction_interval;
+      if (corrector)
+        corrector->start_stage();
       if (parameters.staged)
         while (result.cycling_steps < parameters.max_cycles)
           {

@@ -152,16 +152,8 @@ namespace grainczm
                              static_cast<double>(solver.n_steps())};
           std::ostringstream details;
           details << "  steps " << result.moving_steps << " + "
-                  << result.cycling_steps << " cycles"
-                  << (result.jumped == 1. ?
-                        " (the travel in one elastic jump)" :
-                      result.jumped > 0. ?
-                        " (" +
-                          std::to_string(
-                            static_cast<int>(std::round(100 * result.jumped))) +
-                          " % of the travel in one elastic jump)" :
-                        std::string())
-                  << ", unbalanced " << result.unbalanced_ratio
+                  << result.cycling_steps << " cycles, unbalanced "
+                  << result.unbalanced_ratio
                   << (result.corrections_tried > 0 ?
                         ", corrections " +
                           std::to_string(result.corrections_kept) + "/" +

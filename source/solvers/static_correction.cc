@@ -34,8 +34,7 @@ namespace grainczm
     template <int dim>
     double
     StaticCorrection<dim>::try_step(Model::VectorType             &u,
-                                    const std::function<double()> &ratio,
-                                    const bool                     from_a_guess)
+                                    const std::function<double()> &ratio)
     {
       if (!linear)
         {
@@ -59,8 +58,7 @@ namespace grainczm
           trial += du;
           model.assemble(trial, false);
           const double after = ratio();
-          if ((from_a_guess || after < before) &&
-              !model.trial_unloads_a_softening_point())
+          if (after < before && !model.trial_unloads_a_softening_point())
             {
               u = trial;
               return after;

@@ -471,12 +471,6 @@ namespace grainczm
       bool
       trial_unloads_a_softening_point() const;
 
-      /// Whether some interface point's committed state lies on its damage
-      /// surface: damaged, with its damage growing as the jump moves on
-      /// outward (collective).
-      bool
-      some_point_on_its_damage_surface() const;
-
       /**
        * Energy released from the committed state to the last assembled
        * one, the quantity the dissipation-based arc-length constraint

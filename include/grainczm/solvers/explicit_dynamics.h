@@ -58,11 +58,6 @@ namespace grainczm
       bool static_corrections = true;
       /// Cycles between two of them (doubled after one not kept) [-].
       unsigned int correction_interval = 1000;
-      /// A stage whose travel is elastic taken in static steps instead of
-      /// moving steps (ExplicitDynamics::jump_elastically()); off by
-      /// default until sliding at the platens counts as dissipation
-      /// (doc/explicit.md).
-      bool elastic_jumps = false;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -82,8 +77,6 @@ namespace grainczm
       bool abandoned = false;
       /// Static corrections tried and kept.
       unsigned int corrections_tried = 0, corrections_kept = 0;
-      /// The fraction of the stage's travel taken in one elastic jump [-].
-      double jumped = 0.;
     };
 
     /**
@@ -176,29 +169,10 @@ namespace grainczm
       /// (collective).
       bool
       correct_statically();
-      /**
-       * Moves the platens by @p increment at once and takes the specimen to
-       * the static equilibrium there with secant steps, the damage held.
-       * Kept only if no interface point dissipates on the way (no damage
-       * grows, nothing slides): the travel was then elastic, and its
-       * equilibrium is the one the moving steps and cycles would settle
-       * to. Otherwise it finds by bisection where between the start and
-       * that state the first point would dissipate, and jumps to somewhat
-       * short of it the same way. Returns the fraction of @p increment
-       * jumped, or 0 with the state put back (collective).
-       */
-      double
-      jump_elastically(const double increment);
-      /// Secant steps (StaticCorrection::try_step()) until the ratio meets
-      /// the tolerance or a step is not kept, at most five; the first is
-      /// kept whatever the ratio if @p from_a_guess. Returns the last kept
-      /// step's ratio, or a negative value if none was kept.
-      double
-      secant_steps_to_rest(const bool from_a_guess);
-      /// After steps that took the specimen to a state at rest: zeroes the
-      /// motion, books the energy released since @p balance_before (the
-      /// balance's error then) as damping, sets the ratio to @p ratio and
-      /// estimates Delta t anew.
+      /// After static steps that took the specimen to a state at rest:
+      /// zeroes the motion, books the energy released since
+      /// @p balance_before (the balance's error then) as damping, sets the
+      /// ratio to @p ratio and estimates Delta t anew.
       void
       settle_after_static_steps(const double balance_before,
                                 const double ratio);

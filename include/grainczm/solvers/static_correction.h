@@ -47,14 +47,11 @@ namespace grainczm
        * last assembly (collective). Returns the ratio after the kept step,
        * with @p u moved and the model assembled there; or a negative value
        * if no step lowered the ratio, with @p u unchanged and the model
-       * assembled at it again. With @p from_a_guess the full step is kept
-       * whatever the ratio: @p u is a first guess, not a state to improve
-       * on (ExplicitDynamics::jump_elastically()).
+       * assembled at it again.
        */
       double
       try_step(Model::VectorType             &u,
-               const std::function<double()> &assembled_ratio,
-               const bool                     from_a_guess = false);
+               const std::function<double()> &assembled_ratio);
 
       /// GMRES iterations of the last try.
       unsigned int
