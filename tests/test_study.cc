@@ -185,8 +185,7 @@ TEST(StudyFile, BadStudyFilesGetNamedMessages)
                          "'sticky' is not allowed"),
             std::string::npos)
     << pattern;
-  EXPECT_NE(pattern.find("local|viscous|kinetic|none"), std::string::npos)
-    << pattern;
+  EXPECT_NE(pattern.find("local|viscous|none"), std::string::npos) << pattern;
   EXPECT_NE(message_of([] {
               auto s = study_from("  set Entry = Suite/Report directory\n"
                                   "  set Values = a, b\n");

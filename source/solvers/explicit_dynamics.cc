@@ -45,11 +45,10 @@ namespace grainczm
                         "(the Bandis closure stiffens in compression) [-].");
       prm.declare_entry("Damping",
                         "local",
-                        Patterns::Selection("local|viscous|kinetic|none"),
+                        Patterns::Selection("local|viscous|none"),
                         "local: Cundall's non-viscous damping -alpha |F| "
                         "sign(v) per DoF (UDEC's default); viscous: -c m v; "
-                        "kinetic: velocities zeroed at each kinetic-energy "
-                        "peak; none.");
+                        "none.");
       prm.declare_entry("Local damping coefficient",
                         "0.8",
                         Patterns::Double(0, 1),
@@ -155,7 +154,6 @@ namespace grainczm
       time_step_update_interval = prm.get_integer("Time step update interval");
       const std::string name    = prm.get("Damping");
       damping                   = name == "viscous" ? Damping::viscous :
-                                  name == "kinetic" ? Damping::kinetic :
                                   name == "none"    ? Damping::none :
                                                       Damping::local;
       local_damping             = prm.get_double("Local damping coefficient");
@@ -475,18 +473,9 @@ namespace grainczm
       dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 5),
                                   model.get_communicator(),
                                   dealii::ArrayView<double>(global, 5));
-      double kinetic_energy = global[1];
+      const double kinetic_energy = global[1];
       damping_energy += global[2];
-      last_ratio = ratio_of_sums(global[0], global[3], global[4]);
-      // Kinetic damping: at a peak of the kinetic energy the motion is
-      // stopped; the energy taken out counts as damping.
-      if (parameters.damping == ExplicitParameters::Damping::kinetic &&
-          kinetic_energy < last_kinetic)
-        {
-          damping_energy += kinetic_energy;
-          velocity       = 0.;
-          kinetic_energy = 0.;
-        }
+      last_ratio   = ratio_of_sums(global[0], global[3], global[4]);
       last_kinetic = kinetic_energy;
       platen += speed * dt;
       current_time += dt;

@@ -34,7 +34,6 @@ namespace grainczm
       {
         local,   ///< Cundall's non-viscous: -alpha |F| sign(v)
         viscous, ///< mass proportional: -c m v
-        kinetic, ///< velocities zeroed at each peak of the kinetic energy
         none
       } damping              = Damping::local;
       double local_damping   = 0.8; ///< alpha [-]
