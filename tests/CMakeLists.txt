@@ -330,7 +330,16 @@ add_test(NAME cli.suite_full_triangles
   COMMAND bash -c "'$<TARGET_FILE:grainczm>' suite '${CMAKE_SOURCE_DIR}/tests/cli/suite_full_triangles.prm' > /dev/null && grep -E '^ +set Element type += triangle' output/test_suite_full_triangles/brazilian/parameters.prm"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.suite_full_triangles PROPERTIES
-  PASS_REGULAR_EXPRESSION "Element type += triangle")
+  PASS_REGULAR_EXPRESSION "Element type += triangle"
+  FIXTURES_SETUP suite_full_triangles)
+# The report of a Brazilian-only suite links the disc's figures, not the
+# UCS's.
+add_test(NAME cli.suite_report_figures
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_report_figures.sh output/test_suite_full_triangles
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.suite_report_figures PROPERTIES
+  FIXTURES_REQUIRED suite_full_triangles
+  PASS_REGULAR_EXPRESSION "report figures: [0-9]+ linked, each of a test that ran")
 add_test(NAME cli.suite_some_tests
   COMMAND grainczm suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_some_tests.prm
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

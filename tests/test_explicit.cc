@@ -85,7 +85,7 @@ TEST(Explicit, StiffInterfacesGivePlaneStrainModulus)
   Specimen                    specimen(3, 4, 1e-3, rock(2.3e5 * 100));
   Solvers::ExplicitParameters parameters;
   parameters.unbalanced_tolerance = 1e-7;
-  parameters.max_cycles           = 500000;
+  parameters.max_cycling_time     = 1.;
   Solvers::ExplicitDynamics<2> solver(*specimen.model, parameters);
   const double                 strain = 1e-5;
   const auto result = solver.run_stage(strain * specimen.model->height());
@@ -179,7 +179,7 @@ TEST(Explicit, NodalMassScalingLiftsTheStepOfThePoorElements)
     Solvers::ExplicitParameters explicit_parameters;
     explicit_parameters.nodal_mass_scaling   = nodal_mass_scaling;
     explicit_parameters.unbalanced_tolerance = 1e-7;
-    explicit_parameters.max_cycles           = 500000;
+    explicit_parameters.max_cycling_time     = 1.;
     Solvers::ExplicitDynamics<2> solver(model, explicit_parameters);
     const double                 strain = 1e-5;
     const auto result = solver.run_stage(strain * model.height());
@@ -223,7 +223,7 @@ TEST(Explicit, PlatenSpringsTakenImplicitlyLeaveTheStepAndTheEquilibrium)
     Model::GrainModel<2>        model(triangulation, data, materials, contact);
     Solvers::ExplicitParameters parameters;
     parameters.unbalanced_tolerance = 1e-8;
-    parameters.max_cycles           = 500000;
+    parameters.max_cycling_time     = 1.;
     Solvers::ExplicitDynamics<2> solver(model, parameters);
     const auto result = solver.run_stage(strain * model.height());
     EXPECT_TRUE(result.equilibrated) << "ratio " << result.unbalanced_ratio;
@@ -241,6 +241,35 @@ TEST(Explicit, PlatenSpringsTakenImplicitlyLeaveTheStepAndTheEquilibrium)
   const double dt_30 = run(30.);
   // (Delta t follows the interfaces' Bandis stiffness through the stage.)
   EXPECT_NEAR(dt_30, dt_10, 1e-3 * dt_10);
+}
+
+TEST(Explicit, CycleLimitIsASimulatedTime)
+{
+  // A stage that cannot settle (a tolerance below round-off) cycles for
+  // Maximum cycling time, whatever Delta t: four times the mass doubles
+  // Delta t and halves the cycles, and the cycles cover the time to
+  // within one step.
+  const auto run = [](const double mass_scaling) {
+    Specimen                    specimen(3, 4, 1e-3, rock(2.3e5));
+    Solvers::ExplicitParameters parameters;
+    parameters.mass_scaling              = mass_scaling;
+    parameters.unbalanced_tolerance      = 1e-300;
+    parameters.platen_force_tolerance    = 0.;
+    parameters.static_corrections        = false;
+    parameters.time_step_update_interval = 1000000;
+    parameters.max_cycling_time          = 2e-5;
+    Solvers::ExplicitDynamics<2> solver(*specimen.model, parameters);
+    const auto result = solver.run_stage(1e-6 * specimen.model->height());
+    EXPECT_FALSE(result.equilibrated);
+    const double dt = solver.time_step();
+    EXPECT_GE(result.cycling_steps * dt, 2e-5 * (1 - 1e-9));
+    EXPECT_LT((result.cycling_steps - 1) * dt, 2e-5);
+    return result.cycling_steps;
+  };
+  const unsigned int light = run(1.), heavy = run(4.);
+  std::cout << "cycles in 20 us: " << light << " (mass x 1), " << heavy
+            << " (mass x 4)" << std::endl;
+  EXPECT_NEAR(static_cast<double>(light) / heavy, 2., 0.02);
 }
 
 TEST(Explicit, BadParametersAreNamed)
@@ -266,6 +295,9 @@ TEST(Explicit, BadParametersAreNamed)
             std::string::npos);
   EXPECT_NE(message("Unbalanced force tolerance", "0")
               .find("Unbalanced force tolerance must be > 0"),
+            std::string::npos);
+  EXPECT_NE(message("Maximum cycling time per stage (s)", "0")
+              .find("Maximum cycling time per stage (s) must be > 0"),
             std::string::npos);
 
   // A prescribed time step above the stable limit.
@@ -339,7 +371,7 @@ TEST(Explicit, StaticCorrectionsReachNewtonsEquilibriumInFewerCycles)
     Solvers::ExplicitParameters parameters;
     parameters.static_corrections   = corrections;
     parameters.unbalanced_tolerance = 1e-8;
-    parameters.max_cycles           = 500000;
+    parameters.max_cycling_time     = 1.;
     Solvers::ExplicitDynamics<2> solver(model, parameters);
     const auto result = solver.run_stage(strain * model.height());
     EXPECT_TRUE(result.equilibrated) << "ratio " << result.unbalanced_ratio;

@@ -307,7 +307,9 @@ namespace grainczm
                 << optional(r.crack_damage) << " | ";
           out << r.tensile_cracks << " / " << r.shear_cracks << " |\n";
         }
-      out << "\nThe Brazilian peak is the tensile strength 2P/(πDt). ";
+      out << "\n";
+      if (suite.brazilian)
+        out << "The Brazilian peak is the tensile strength 2P/(πDt). ";
       if (envelope)
         out << "Mohr–Coulomb fit of peak σ₁ against σ₃: c = "
             << mpa(envelope->cohesion)
@@ -331,19 +333,19 @@ namespace grainczm
                  "two confinements or more with settled peaks remain.\n";
       for (const auto &r : results)
         if (r.peak_found && r.peak_in_equilibrium == false)
-          out << "\n**" << r.test.name
-              << ": the peak is the end of a stage that did not reach "
-                 "equilibrium** (unbalanced force ratio "
-              << number(r.peak_unbalanced_ratio, 2) << " against "
-              << number(suite.unbalanced_tolerance, 2) << ", platen forces "
-              << number(100 * r.peak_platen_difference, 2)
-              << " % apart against "
-              << number(100 * suite.platen_force_tolerance, 2)
-              << " %). The stage stopped at Explicit/Maximum cycles per "
-                 "stage while cracks still ran, so the stress may stand "
-                 "above the quasi-static peak (doc/validation.md). A "
-                 "higher cycle limit, or "
-                 "triangles (Mesh/Element type), let such a stage settle.\n";
+          out
+            << "\n**" << r.test.name
+            << ": the peak is the end of a stage that did not reach "
+               "equilibrium** (unbalanced force ratio "
+            << number(r.peak_unbalanced_ratio, 2) << " against "
+            << number(suite.unbalanced_tolerance, 2) << ", platen forces "
+            << number(100 * r.peak_platen_difference, 2) << " % apart against "
+            << number(100 * suite.platen_force_tolerance, 2)
+            << " %). The stage stopped at Explicit/Maximum cycling time "
+               "per stage (s) while cracks still ran, so the stress may stand "
+               "above the quasi-static peak (doc/validation.md). A "
+               "longer cycling time, or "
+               "triangles (Mesh/Element type), let such a stage settle.\n";
       out << "\n## Cracks at the end of each test\n\nCracked (softening or "
              "broken) interface length by mode, and cracked points by "
              "interface type (Table 3's ids; mineral pairs in "
@@ -363,18 +365,37 @@ namespace grainczm
             out << (t ? ", " : "") << r.cracked_by_type[t];
           out << " |\n";
         }
-      out << "\n## Plots\n\n"
-          << "![UCS: axial stress against axial and lateral strain, "
-             "incremental crack counts](ucs_stress_strain.png)\n\n"
-          << "![UCS: volumetric strain](ucs_volumetric.png)\n\n"
-          << "![Brazilian: tensile stress against axial "
-             "strain](brazilian.png)\n\n"
-          << "![Strength envelope](envelope.png)\n\n"
-          << "![Fracture pattern of the UCS test near the peak and at the "
-             "end](fracture_ucs.png)\n\n"
-          << "![Fracture pattern of the Brazilian test near the peak and at "
-             "the end](fracture_brazilian.png)\n\n"
-          << "Every snapshot: each test's `interfaces.pvd` and "
+      // The plots that scripts/plot_report.py draws for these tests: the
+      // UCS curves and fracture picture of the first UCS test (by name),
+      // the disc's curves and picture, the envelope.
+      std::string first_ucs, first_disc;
+      const auto  keep_first = [](std::string &first, const std::string &name) {
+        if (first.empty() || name < first)
+          first = name;
+      };
+      for (const auto &r : results)
+        if (r.test.kind == TestSpecification::Kind::ucs)
+          keep_first(first_ucs, r.test.name);
+        else if (r.test.kind == TestSpecification::Kind::brazilian)
+          keep_first(first_disc, r.test.name);
+      out << "\n## Plots\n\n";
+      if (!first_ucs.empty())
+        out << "![UCS: axial stress against axial and lateral strain, "
+               "incremental crack counts](ucs_stress_strain.png)\n\n"
+            << "![UCS: volumetric strain](ucs_volumetric.png)\n\n";
+      if (!first_disc.empty())
+        out << "![Brazilian: tensile stress against axial "
+               "strain](brazilian.png)\n\n";
+      out << "![Strength envelope](envelope.png)\n\n";
+      if (!first_ucs.empty())
+        out << "![Fracture pattern of the UCS test near the peak and at the "
+               "end](fracture_"
+            << first_ucs << ".png)\n\n";
+      if (!first_disc.empty())
+        out << "![Fracture pattern of the Brazilian test near the peak and "
+               "at the end](fracture_"
+            << first_disc << ".png)\n\n";
+      out << "Every snapshot: each test's `interfaces.pvd` and "
              "`solution.pvd` (ParaView; colour by crack_state).\n";
     }
 

@@ -137,11 +137,16 @@ namespace grainczm
                         Patterns::Integer(1),
                         "Cycles between two static corrections of a stage "
                         "[-].");
-      prm.declare_entry("Maximum cycles per stage",
-                        "20000",
-                        Patterns::Integer(1),
-                        "Cycles with the platens stopped before the stage "
-                        "ends anyway (with a note in the log) [-].");
+      prm.declare_entry(
+        "Maximum cycling time per stage (s)",
+        "3.6e-3",
+        Patterns::Double(0),
+        "Simulated time with the platens stopped before the stage ends "
+        "anyway (with a note in the log), in s. A limit in time, not in "
+        "cycles, lets a stage settle as far on a fine mesh (short Delta t) "
+        "as on a coarse one; the default is 20,000 cycles of the factor-2 "
+        "UCS mesh and about 40,000 of the quick and full-size meshes "
+        "(doc/explicit.md).");
       prm.leave_subsection();
     }
 
@@ -163,12 +168,12 @@ namespace grainczm
       platen_velocity           = prm.get_double("Platen velocity (m/s)");
       staged                    = prm.get("Loading") == "staged";
       unbalanced_tolerance      = prm.get_double("Unbalanced force tolerance");
-      max_cycles                = prm.get_integer("Maximum cycles per stage");
-      platen_force_tolerance    = prm.get_double("Platen force tolerance");
-      peak_refinements          = prm.get_integer("Peak refinements");
-      peak_drop                 = prm.get_double("Peak drop");
-      static_corrections        = prm.get_bool("Static corrections");
-      correction_interval       = prm.get_integer("Static correction interval");
+      max_cycling_time = prm.get_double("Maximum cycling time per stage (s)");
+      platen_force_tolerance = prm.get_double("Platen force tolerance");
+      peak_refinements       = prm.get_integer("Peak refinements");
+      peak_drop              = prm.get_double("Peak drop");
+      static_corrections     = prm.get_bool("Static corrections");
+      correction_interval    = prm.get_integer("Static correction interval");
       prm.leave_subsection();
       if (!(time_step_safety > 0))
         throw InputError("Explicit/Time step safety factor must be > 0 "
@@ -180,6 +185,9 @@ namespace grainczm
       if (!(unbalanced_tolerance > 0))
         throw InputError("Explicit/Unbalanced force tolerance must be > 0: a "
                          "stage would never end.");
+      if (!(max_cycling_time > 0))
+        throw InputError("Explicit/Maximum cycling time per stage (s) must "
+                         "be > 0: a stage must be allowed to settle.");
       if (!(mass_scaling > 0))
         throw InputError("Explicit/Mass scaling must be > 0.");
     }
@@ -524,8 +532,9 @@ namespace grainczm
       unsigned int next_correction = 0, wait = parameters.correction_interval;
       if (corrector)
         corrector->start_stage();
+      const double cycling_start = current_time;
       if (parameters.staged)
-        while (result.cycling_steps < parameters.max_cycles)
+        while (current_time - cycling_start < parameters.max_cycling_time)
           {
             if (corrector && last_stage_equilibrated &&
                 result.cycling_steps == next_correction &&
@@ -557,8 +566,10 @@ namespace grainczm
               progress([&]() {
                 std::ostringstream out;
                 out.precision(2);
-                out << "cycling, " << result.cycling_steps << " of at most "
-                    << parameters.max_cycles << ", " << ratio_text() << " (to "
+                out << "cycling, " << result.cycling_steps << " cycles, "
+                    << 1e3 * (current_time - cycling_start) << " of at most "
+                    << 1e3 * parameters.max_cycling_time << " ms, "
+                    << ratio_text() << " (to "
                     << parameters.unbalanced_tolerance << ")";
                 if (ratio_met)
                   out << ", platen forces " << 100 * last_platen_difference

@@ -9,7 +9,7 @@ grainczm=$1 prm=$2
 fail() { echo "check_progress: $*"; exit 1; }
 out=output/test_progress
 lines=$("$grainczm" run "$prm/run_progress_lines.prm" 2>&1) || fail "the run failed: $lines"
-for expected in "; moving, 1 of " "; cycling, 256 of at most 3000" "stage 2 of 3; last " \
+for expected in "; moving, 1 of " "; cycling, 256 cycles, " "of at most 0.26 ms" "stage 2 of 3; last " \
   "; last " "points softening" "left to the final platen displacement at this session's rate"; do
   grep -qF -- "$expected" <<< "$lines" || fail "no '$expected' in: $lines"
 done

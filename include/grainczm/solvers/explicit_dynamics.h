@@ -41,10 +41,11 @@ namespace grainczm
       double mass_scaling    = 1.;  ///< densities multiplied by [-]
       double nodal_mass_scaling =
         0.5; ///< target step over the median DoF's [-]
-      double       platen_velocity = 0.02; ///< [m/s]
-      bool         staged          = true; ///< stop and cycle after each stage
-      double       unbalanced_tolerance = 1e-5; ///< mean unbalanced-force ratio
-      unsigned int max_cycles           = 20000; ///< per stage, while stopped
+      double platen_velocity      = 0.02; ///< [m/s]
+      bool   staged               = true; ///< stop and cycle after each stage
+      double unbalanced_tolerance = 1e-5; ///< mean unbalanced-force ratio
+      /// Simulated time a stage may cycle with the platens stopped [s].
+      double max_cycling_time = 3.6e-3;
       /// A stage ends only once the top and bottom platen forces differ by
       /// less than this fraction of their mean too (0: not checked) [-].
       double platen_force_tolerance = 0.01;
