@@ -1004,24 +1004,6 @@ namespace grainczm
 
     template <int dim>
     double
-    GrainModel<dim>::interface_elastic_energy() const
-    {
-      return interface_work() - dissipated_energy();
-    }
-
-    template <int dim>
-    double
-    GrainModel<dim>::dissipated_energy() const
-    {
-      double local = 0;
-      for (const auto &point : points)
-        if (point.owned)
-          local += point.dissipated;
-      return sum(local);
-    }
-
-    template <int dim>
-    double
     GrainModel<dim>::trial_dissipation_increment() const
     {
       return sum(trial_dissipation_local);
@@ -1082,14 +1064,6 @@ namespace grainczm
     GrainModel<dim>::platen_shortening() const
     {
       return current_shortening;
-    }
-
-    template <int dim>
-    double
-    GrainModel<dim>::external_work() const
-    {
-      return sum(boundary_work) + committed_confinement_work +
-             committed_load_work;
     }
 
     template <int dim>

@@ -185,6 +185,32 @@ namespace grainczm
     }
 
     template <int dim>
+    double
+    GrainModel<dim>::interface_elastic_energy() const
+    {
+      return interface_work() - dissipated_energy();
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::dissipated_energy() const
+    {
+      double local = 0;
+      for (const auto &point : points)
+        if (point.owned)
+          local += point.dissipated;
+      return sum(local);
+    }
+
+    template <int dim>
+    double
+    GrainModel<dim>::external_work() const
+    {
+      return sum(boundary_work) + committed_confinement_work +
+             committed_load_work;
+    }
+
+    template <int dim>
     SymmetricTensor<2, dim>
     GrainModel<dim>::stress_at(const VectorType &u, const Point<dim> &p) const
     {
@@ -293,6 +319,12 @@ namespace grainczm
     GrainModel<2>::grain_energy(const VectorType &u) const;
     template double
     GrainModel<2>::interface_work() const;
+    template double
+    GrainModel<2>::interface_elastic_energy() const;
+    template double
+    GrainModel<2>::dissipated_energy() const;
+    template double
+    GrainModel<2>::external_work() const;
     template SymmetricTensor<2, 2>
     GrainModel<2>::stress_at(const VectorType &u, const Point<2> &p) const;
     template Point<2>
