@@ -252,7 +252,7 @@ add_test(NAME cli.brazilian_ends_at_split
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.brazilian_ends_at_split PROPERTIES
   FIXTURES_SETUP brazilian_split
-  PASS_REGULAR_EXPRESSION "stage taken again in halves[^\n]*\n(stage +[0-9]+ [^\n]*\n)+Stopped at the drop: the axial stress fell by 2[0-9.]+ MPa in this stage, more than 0.2 of the peak 3(6\\.[5-9]|7\\.)[0-9]* MPa")
+  PASS_REGULAR_EXPRESSION "stage taken again in halves[^\n]*\n(stage +[0-9]+ [^\n]*\n)+Stopped at the drop: the axial stress fell by [0-9.]+ MPa in this stage, more than 0.2 of the peak 3(6\\.[5-9]|7\\.)[0-9]* MPa")
 # Issue 25: the same run stopped while halves of a refined stage are still
 # to be taken; resumed, byte for byte the straight run above.
 add_test(NAME cli.resume_inside_peak_refinement

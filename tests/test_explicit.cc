@@ -391,3 +391,52 @@ TEST(Explicit, StaticCorrectionsReachNewtonsEquilibriumInFewerCycles)
   EXPECT_GE(corrected.corrections_kept, 1u);
   EXPECT_LT(corrected.cycling_steps, 0.7 * damped.cycling_steps);
 }
+
+// A stage whose interfaces soften and then stop: once the cracks have
+// stopped, the static corrections may unload softening points (as the
+// settling does behind a crack that has stopped), and the stage ends in
+// fewer cycles at the damped stage's stress and dissipation, with the
+// energy balance closed. Before the cracks stop they may not.
+TEST(Explicit, StaticCorrectionsSettleAStageOnceItsCracksHaveStopped)
+{
+  const auto             materials = rock(2.3e5, 1.);
+  const std::string      path      = voronoi_mesh(materials, "arrest.msh");
+  const double           strain    = 6e-4;
+  Model::ModelParameters contact{
+    false, Model::ModelParameters::PlatenCondition::contact};
+  dealii::Triangulation<2> triangulation;
+  const auto data = Mesh::read_grain_mesh(path, materials, triangulation);
+  const auto run  = [&](const bool corrections) {
+    Model::GrainModel<2>        model(triangulation, data, materials, contact);
+    Solvers::ExplicitParameters parameters;
+    parameters.static_corrections   = corrections;
+    parameters.unbalanced_tolerance = 1e-7;
+    parameters.max_cycling_time     = 1.;
+    Solvers::ExplicitDynamics<2> solver(model, parameters);
+    const auto result = solver.run_stage(strain * model.height());
+    EXPECT_TRUE(result.equilibrated) << "ratio " << result.unbalanced_ratio;
+    const double stress = model.top_reaction() / model.width();
+    std::cout << "static corrections " << corrections << ": "
+              << result.cycling_steps << " cycles, " << result.corrections_kept
+              << " of " << result.corrections_tried << " kept ("
+              << result.arrested_corrections_kept
+              << " after the cracks stopped); stress " << stress
+              << " Pa, dissipated " << model.dissipated_energy() << " J/m"
+              << std::endl;
+    // The corrections' released energy is booked as damping. (The damped
+    // stage rings for 12,000 cycles, over which the leapfrog's mid-step
+    // booking of the sign-switching local damping drifts by 2 %.)
+    if (corrections)
+      EXPECT_LT(std::abs(energy_balance_error(model, solver)), 0.01);
+    return std::make_tuple(result, stress, model.dissipated_energy());
+  };
+  const auto [damped, damped_stress, damped_dissipation]          = run(false);
+  const auto [corrected, corrected_stress, corrected_dissipation] = run(true);
+  EXPECT_GT(damped_dissipation, 0.);
+  EXPECT_GE(corrected.arrested_corrections_kept, 1u);
+  EXPECT_LT(corrected.cycling_steps, 0.7 * damped.cycling_steps);
+  EXPECT_NEAR(corrected_stress, damped_stress, 1e-3 * std::abs(damped_stress));
+  EXPECT_NEAR(corrected_dissipation,
+              damped_dissipation,
+              0.02 * damped_dissipation);
+}

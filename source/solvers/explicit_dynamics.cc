@@ -21,6 +21,14 @@ namespace grainczm
 {
   namespace Solvers
   {
+    namespace
+    {
+      /// The cracks of a cycling stage count as stopped once the interfaces
+      /// dissipated at most this fraction of the stage's dissipation since
+      /// the last static correction was considered (doc/explicit.md).
+      constexpr double arrested_dissipation_fraction = 0.01;
+    } // namespace
+
     void
     ExplicitParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
@@ -499,6 +507,10 @@ namespace grainczm
                                      const std::function<bool()> &give_up)
     {
       StageResult result;
+      // What the interfaces dissipated before the stage, if its cycles may
+      // be corrected: the scale of its cracks' growth.
+      const double stage_dissipation =
+        corrector && last_stage_equilibrated ? model.dissipated_energy() : 0.;
       // Whole steps at (about) the platen velocity; if Delta t changed on
       // the way the platen is put on the target at the end.
       const double       target   = platen + increment;
@@ -528,24 +540,50 @@ namespace grainczm
       model.apply_boundary_values(u);
       result.moving_steps = n_moving;
       // Static corrections: at the first cycle, then after each interval,
-      // which doubles after a step that was not kept.
+      // which doubles after a step that was not kept. Once the cracks have
+      // stopped growing (checked every interval) a step is tried at once,
+      // and from then on a step may unload softening points.
       unsigned int next_correction = 0, wait = parameters.correction_interval;
+      bool         cracks_stopped     = false;
+      double       window_dissipation = 0.;
       if (corrector)
-        corrector->start_stage();
+        {
+          corrector->start_stage();
+          if (last_stage_equilibrated)
+            window_dissipation = model.dissipated_energy();
+        }
       const double cycling_start = current_time;
       if (parameters.staged)
         while (current_time - cycling_start < parameters.max_cycling_time)
           {
             if (corrector && last_stage_equilibrated &&
-                result.cycling_steps == next_correction &&
                 !(last_ratio < parameters.unbalanced_tolerance))
               {
-                ++result.corrections_tried;
-                if (correct_statically())
-                  ++result.corrections_kept;
-                else
-                  wait *= 2;
-                next_correction += wait;
+                if (result.cycling_steps > 0 &&
+                    result.cycling_steps % parameters.correction_interval == 0)
+                  {
+                    const double dissipated = model.dissipated_energy();
+                    const bool   stopped    = dissipated - window_dissipation <=
+                                         arrested_dissipation_fraction *
+                                           (dissipated - stage_dissipation);
+                    if (stopped && !cracks_stopped)
+                      next_correction = result.cycling_steps;
+                    cracks_stopped     = stopped;
+                    window_dissipation = dissipated;
+                  }
+                if (result.cycling_steps == next_correction)
+                  {
+                    ++result.corrections_tried;
+                    if (correct_statically(cracks_stopped))
+                      {
+                        ++result.corrections_kept;
+                        if (cracks_stopped)
+                          ++result.arrested_corrections_kept;
+                      }
+                    else
+                      wait *= 2;
+                    next_correction += wait;
+                  }
               }
             step(0.);
             ++result.cycling_steps;

@@ -42,7 +42,7 @@ namespace grainczm
 
     template <int dim>
     bool
-    ExplicitDynamics<dim>::correct_statically()
+    ExplicitDynamics<dim>::correct_statically(const bool may_unload)
     {
       // The histories committed at u, as the next step would commit them,
       // so that the energies before the step belong to one state.
@@ -55,9 +55,8 @@ namespace grainczm
       unsigned int kept  = 0;
       for (; kept < max_secant_steps; ++kept)
         {
-          const double next = corrector->try_step(u, [this]() {
-            return assembled_unbalanced_ratio();
-          });
+          const double next = corrector->try_step(
+            u, [this]() { return assembled_unbalanced_ratio(); }, may_unload);
           if (!(next >= 0))
             break;
           ratio                 = next;

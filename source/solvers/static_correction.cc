@@ -34,7 +34,8 @@ namespace grainczm
     template <int dim>
     double
     StaticCorrection<dim>::try_step(Model::VectorType             &u,
-                                    const std::function<double()> &ratio)
+                                    const std::function<double()> &ratio,
+                                    const bool                     may_unload)
     {
       if (!linear)
         {
@@ -58,7 +59,8 @@ namespace grainczm
           trial += du;
           model.assemble(trial, false);
           const double after = ratio();
-          if (after < before && !model.trial_unloads_a_softening_point())
+          if (after < before &&
+              (may_unload || !model.trial_unloads_a_softening_point()))
             {
               u = trial;
               return after;

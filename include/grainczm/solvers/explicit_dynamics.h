@@ -77,6 +77,9 @@ namespace grainczm
       bool abandoned = false;
       /// Static corrections tried and kept.
       unsigned int corrections_tried = 0, corrections_kept = 0;
+      /// Of those kept, the ones taken once the cracks had stopped, which
+      /// may unload softening points.
+      unsigned int arrested_corrections_kept = 0;
     };
 
     /**
@@ -163,12 +166,13 @@ namespace grainczm
       update_time_step();
       void
       scale_nodal_masses();
-      /// One static correction (StaticCorrection::try_step()); if it is
+      /// One static correction (StaticCorrection::try_step(), which may
+      /// unload softening points if @p may_unload); if it is
       /// kept, the velocities are zeroed, its energy is booked as damping
       /// and Delta t is estimated anew. Returns whether it was kept
       /// (collective).
       bool
-      correct_statically();
+      correct_statically(const bool may_unload);
       /// After static steps that took the specimen to a state at rest:
       /// zeroes the motion, books the energy released since
       /// @p balance_before (the balance's error then) as damping, sets the

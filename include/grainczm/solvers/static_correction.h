@@ -43,15 +43,17 @@ namespace grainczm
 
       /**
        * Tries a correction of @p u, whose prescribed entries stay as they
-       * are. @p assembled_ratio gives the unbalanced ratio of the model's
-       * last assembly (collective). Returns the ratio after the kept step,
-       * with @p u moved and the model assembled there; or a negative value
-       * if no step lowered the ratio, with @p u unchanged and the model
-       * assembled at it again.
+       * are; unless @p may_unload, a step that unloads a softening
+       * interface point is not kept. @p assembled_ratio gives the unbalanced
+       * ratio of the model's last assembly (collective). Returns the ratio
+       * after the kept step, with @p u moved and the model assembled there; or
+       * a negative value if no step lowered the ratio, with @p u unchanged and
+       * the model assembled at it again.
        */
       double
       try_step(Model::VectorType             &u,
-               const std::function<double()> &assembled_ratio);
+               const std::function<double()> &assembled_ratio,
+               const bool                     may_unload);
 
       /// GMRES iterations of the last try.
       unsigned int
