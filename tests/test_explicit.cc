@@ -350,6 +350,51 @@ TEST(Explicit, LocalDampingShortensTheStableStep)
   EXPECT_FALSE(amplitude_after(0.8 * 2 / std::sqrt(k / m)) < 1.);
 }
 
+namespace
+{
+  // One stage of a Voronoi specimen between contact platens, a platen
+  // shortening of @p strain times its height, cycled to @p tolerance.
+  struct CycledStage
+  {
+    Solvers::StageResult result;
+    double               stress, dissipated, balance_error;
+  };
+  CycledStage
+  cycle_one_stage(const dealii::Triangulation<2>   &triangulation,
+                  const Mesh::GrainMeshData        &data,
+                  const Materials::MaterialLibrary &materials,
+                  const double                      strain,
+                  const double                      tolerance,
+                  const bool                        corrections)
+  {
+    Model::GrainModel<2> model(
+      triangulation,
+      data,
+      materials,
+      {false, Model::ModelParameters::PlatenCondition::contact});
+    Solvers::ExplicitParameters parameters;
+    parameters.static_corrections   = corrections;
+    parameters.unbalanced_tolerance = tolerance;
+    parameters.max_cycling_time     = 1.;
+    Solvers::ExplicitDynamics<2> solver(model, parameters);
+    CycledStage                  stage;
+    stage.result = solver.run_stage(strain * model.height());
+    EXPECT_TRUE(stage.result.equilibrated)
+      << "ratio " << stage.result.unbalanced_ratio;
+    stage.stress        = model.top_reaction() / model.width();
+    stage.dissipated    = model.dissipated_energy();
+    stage.balance_error = energy_balance_error(model, solver);
+    std::cout << "static corrections " << corrections << ": "
+              << stage.result.cycling_steps << " cycles, "
+              << stage.result.corrections_kept << " of "
+              << stage.result.corrections_tried << " kept ("
+              << stage.result.arrested_corrections_kept
+              << " after the cracks stopped); stress " << stage.stress
+              << " Pa, dissipated " << stage.dissipated << " J/m" << std::endl;
+    return stage;
+  }
+} // namespace
+
 // A stage of a Voronoi specimen between contact platens, cycled to a tight
 // tolerance: with static corrections it ends in the static equilibrium of
 // Newton's solution of the same model (closer than local damping alone
@@ -366,77 +411,45 @@ TEST(Explicit, StaticCorrectionsReachNewtonsEquilibriumInFewerCycles)
   const auto   data = Mesh::read_grain_mesh(path, materials, triangulation);
   const double newton =
     static_stress(triangulation, data, materials, contact, strain);
-  const auto run = [&](const bool corrections) {
-    Model::GrainModel<2>        model(triangulation, data, materials, contact);
-    Solvers::ExplicitParameters parameters;
-    parameters.static_corrections   = corrections;
-    parameters.unbalanced_tolerance = 1e-8;
-    parameters.max_cycling_time     = 1.;
-    Solvers::ExplicitDynamics<2> solver(model, parameters);
-    const auto result = solver.run_stage(strain * model.height());
-    EXPECT_TRUE(result.equilibrated) << "ratio " << result.unbalanced_ratio;
-    const double stress = model.top_reaction() / model.width();
-    std::cout << "static corrections " << corrections << ": "
-              << result.cycling_steps << " cycles, " << result.corrections_kept
-              << " of " << result.corrections_tried
-              << " corrections kept; stress " << stress
-              << " Pa against Newton's " << newton << " Pa" << std::endl;
-    EXPECT_NEAR(stress, newton, (corrections ? 1e-4 : 1e-3) * std::abs(newton));
-    EXPECT_LT(std::abs(energy_balance_error(model, solver)), 0.01);
-    return result;
-  };
-  const auto damped    = run(false);
-  const auto corrected = run(true);
-  EXPECT_EQ(damped.corrections_tried, 0u);
-  EXPECT_GE(corrected.corrections_kept, 1u);
-  EXPECT_LT(corrected.cycling_steps, 0.7 * damped.cycling_steps);
+  std::cout << "Newton's stress " << newton << " Pa" << std::endl;
+  const auto damped =
+    cycle_one_stage(triangulation, data, materials, strain, 1e-8, false);
+  const auto corrected =
+    cycle_one_stage(triangulation, data, materials, strain, 1e-8, true);
+  EXPECT_NEAR(damped.stress, newton, 1e-3 * std::abs(newton));
+  EXPECT_NEAR(corrected.stress, newton, 1e-4 * std::abs(newton));
+  EXPECT_LT(std::abs(damped.balance_error), 0.01);
+  EXPECT_LT(std::abs(corrected.balance_error), 0.01);
+  EXPECT_EQ(damped.result.corrections_tried, 0u);
+  EXPECT_GE(corrected.result.corrections_kept, 1u);
+  EXPECT_LT(corrected.result.cycling_steps, 0.7 * damped.result.cycling_steps);
 }
 
 // A stage whose interfaces soften and then stop: once the cracks have
 // stopped, the static corrections may unload softening points (as the
 // settling does behind a crack that has stopped), and the stage ends in
 // fewer cycles at the damped stage's stress and dissipation, with the
-// energy balance closed. Before the cracks stop they may not.
+// energy balance closed (the corrections' released energy booked as
+// damping; the damped stage rings for 12,000 cycles, over which the
+// leapfrog's mid-step booking of the sign-switching local damping drifts
+// by 2 %, and is not checked).
 TEST(Explicit, StaticCorrectionsSettleAStageOnceItsCracksHaveStopped)
 {
-  const auto             materials = rock(2.3e5, 1.);
-  const std::string      path      = voronoi_mesh(materials, "arrest.msh");
-  const double           strain    = 6e-4;
-  Model::ModelParameters contact{
-    false, Model::ModelParameters::PlatenCondition::contact};
+  const auto               materials = rock(2.3e5, 1.);
+  const std::string        path      = voronoi_mesh(materials, "arrest.msh");
+  const double             strain    = 6e-4;
   dealii::Triangulation<2> triangulation;
   const auto data = Mesh::read_grain_mesh(path, materials, triangulation);
-  const auto run  = [&](const bool corrections) {
-    Model::GrainModel<2>        model(triangulation, data, materials, contact);
-    Solvers::ExplicitParameters parameters;
-    parameters.static_corrections   = corrections;
-    parameters.unbalanced_tolerance = 1e-7;
-    parameters.max_cycling_time     = 1.;
-    Solvers::ExplicitDynamics<2> solver(model, parameters);
-    const auto result = solver.run_stage(strain * model.height());
-    EXPECT_TRUE(result.equilibrated) << "ratio " << result.unbalanced_ratio;
-    const double stress = model.top_reaction() / model.width();
-    std::cout << "static corrections " << corrections << ": "
-              << result.cycling_steps << " cycles, " << result.corrections_kept
-              << " of " << result.corrections_tried << " kept ("
-              << result.arrested_corrections_kept
-              << " after the cracks stopped); stress " << stress
-              << " Pa, dissipated " << model.dissipated_energy() << " J/m"
-              << std::endl;
-    // The corrections' released energy is booked as damping. (The damped
-    // stage rings for 12,000 cycles, over which the leapfrog's mid-step
-    // booking of the sign-switching local damping drifts by 2 %.)
-    if (corrections)
-      EXPECT_LT(std::abs(energy_balance_error(model, solver)), 0.01);
-    return std::make_tuple(result, stress, model.dissipated_energy());
-  };
-  const auto [damped, damped_stress, damped_dissipation]          = run(false);
-  const auto [corrected, corrected_stress, corrected_dissipation] = run(true);
-  EXPECT_GT(damped_dissipation, 0.);
-  EXPECT_GE(corrected.arrested_corrections_kept, 1u);
-  EXPECT_LT(corrected.cycling_steps, 0.7 * damped.cycling_steps);
-  EXPECT_NEAR(corrected_stress, damped_stress, 1e-3 * std::abs(damped_stress));
-  EXPECT_NEAR(corrected_dissipation,
-              damped_dissipation,
-              0.02 * damped_dissipation);
+  const auto damped =
+    cycle_one_stage(triangulation, data, materials, strain, 1e-7, false);
+  const auto corrected =
+    cycle_one_stage(triangulation, data, materials, strain, 1e-7, true);
+  EXPECT_GT(damped.dissipated, 0.);
+  EXPECT_LT(std::abs(corrected.balance_error), 0.01);
+  EXPECT_GE(corrected.result.arrested_corrections_kept, 1u);
+  EXPECT_LT(corrected.result.cycling_steps, 0.7 * damped.result.cycling_steps);
+  EXPECT_NEAR(corrected.stress, damped.stress, 1e-3 * std::abs(damped.stress));
+  EXPECT_NEAR(corrected.dissipated,
+              damped.dissipated,
+              0.02 * damped.dissipated);
 }
