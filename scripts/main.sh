@@ -8,7 +8,8 @@
 #      (prm/lac_du_bonnet_recalibrated.prm, doc/validation.md): report in
 #      output/suite_recalibrated/report.md.
 # Full resolution: set Resolution = full in the suite file (the disc about
-# 4 min, the UCS under 45 min on 2 cores: doc/performance.md).
+# 4 min, the UCS to its peak about 14 min and 6-8 min a post-peak stage
+# on 2 cores: doc/performance.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install.sh
