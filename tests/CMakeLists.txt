@@ -325,6 +325,19 @@ add_test(NAME cli.ucs_recalibrated_post_peak
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.ucs_recalibrated_post_peak PROPERTIES
   FIXTURES_REQUIRED ucs_recalibrated)
+# Under lateral strain control the quick UCS switches to stages that hold
+# the lateral strain once it dilates, each ending on its target.
+add_test(NAME cli.ucs_lateral_control
+  COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_ucs_recalibrated_lateral.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.ucs_lateral_control PROPERTIES
+  FIXTURES_SETUP ucs_lateral_control PASS_REGULAR_EXPRESSION "Stopped post-peak")
+add_test(NAME cli.ucs_lateral_control_on_target
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_lateral_control.sh
+          output/test_ucs_lateral_control/log.txt
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.ucs_lateral_control_on_target PROPERTIES
+  FIXTURES_REQUIRED ucs_lateral_control)
 # A suite of some tests only runs them and marks what it cannot measure.
 add_test(NAME cli.suite_full_triangles
   COMMAND bash -c "'$<TARGET_FILE:grainczm>' suite '${CMAKE_SOURCE_DIR}/tests/cli/suite_full_triangles.prm' > /dev/null && grep -E '^ +set Element type += triangle' output/test_suite_full_triangles/brazilian/parameters.prm"

@@ -272,6 +272,45 @@ TEST(Explicit, CycleLimitIsASimulatedTime)
   EXPECT_NEAR(static_cast<double>(light) / heavy, 2., 0.02);
 }
 
+TEST(Explicit, LateralStrainControlEndsAtThePlatenStageWithThatLateralStrain)
+{
+  // Frictionless platens and stiff interfaces: the specimen is a plane
+  // strain patch, epsilon_l = nu' epsilon_a with nu' = nu / (1 - nu). A
+  // stage that holds the lateral strain at Delta / height must end where
+  // the platen has shortened the specimen by Delta / nu', at E' times that
+  // strain, the servo having moved the platen three times as far as the
+  // target's own increment.
+  Specimen                    specimen(3, 4, 1e-3, rock(2.3e5 * 100));
+  Solvers::ExplicitParameters parameters;
+  parameters.unbalanced_tolerance = 1e-7;
+  parameters.max_cycling_time     = 1.;
+  parameters.lateral_control      = true;
+  Solvers::ExplicitDynamics<2> solver(*specimen.model, parameters);
+  solver.hold_lateral_strain(1.);
+  const double height  = specimen.model->height();
+  const double lateral = 1e-5, nu_plane = nu / (1 - nu);
+  const auto   result = solver.run_stage(lateral * height);
+  ASSERT_TRUE(result.equilibrated)
+    << "ratio " << result.unbalanced_ratio << ", lateral strain "
+    << solver.lateral_strain();
+  const double axial = solver.platen_displacement() / height;
+  const double stress =
+    specimen.model->top_reaction() / specimen.model->width();
+  std::cout << "lateral control: lateral strain "
+            << specimen.model->lateral_strain(solver.displacement())
+            << ", axial strain " << axial
+            << " (nu' = 1/3: " << lateral / nu_plane
+            << "), stress / (E' axial) - 1 = " << stress / (E_plane * axial) - 1
+            << " after " << result.moving_steps << " + " << result.cycling_steps
+            << " steps" << std::endl;
+  EXPECT_NEAR(specimen.model->lateral_strain(solver.displacement()),
+              lateral,
+              0.01 * lateral);
+  EXPECT_NEAR(axial, lateral / nu_plane, 0.01 * lateral / nu_plane);
+  EXPECT_NEAR(stress, E_plane * lateral / nu_plane, 0.01 * E_plane * lateral);
+  EXPECT_LT(energy_balance_error(*specimen.model, solver), 0.01);
+}
+
 TEST(Explicit, BadParametersAreNamed)
 {
   const auto message = [](const std::string &entry, const std::string &value) {
@@ -295,6 +334,9 @@ TEST(Explicit, BadParametersAreNamed)
             std::string::npos);
   EXPECT_NE(message("Unbalanced force tolerance", "0")
               .find("Unbalanced force tolerance must be > 0"),
+            std::string::npos);
+  EXPECT_NE(message("Lateral servo time (s)", "0")
+              .find("Lateral servo time (s) must be > 0"),
             std::string::npos);
   EXPECT_NE(message("Maximum cycling time per stage (s)", "0")
               .find("Maximum cycling time per stage (s) must be > 0"),

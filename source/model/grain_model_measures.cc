@@ -171,6 +171,20 @@ namespace grainczm
     }
 
     template <int dim>
+    std::vector<std::pair<dealii::types::global_dof_index, double>>
+    GrainModel<dim>::lateral_strain_form() const
+    {
+      std::vector<std::pair<dealii::types::global_dof_index, double>> form;
+      if (left_x_dofs.empty() || right_x_dofs.empty())
+        return form;
+      for (const auto dof : right_x_dofs)
+        form.emplace_back(dof, 1. / (right_x_dofs.size() * specimen_width));
+      for (const auto dof : left_x_dofs)
+        form.emplace_back(dof, -1. / (left_x_dofs.size() * specimen_width));
+      return form;
+    }
+
+    template <int dim>
     double
     GrainModel<dim>::grain_energy(const VectorType &u) const
     {
@@ -315,6 +329,8 @@ namespace grainczm
     GrainModel<2>::height() const;
     template double
     GrainModel<2>::lateral_strain(const VectorType &u) const;
+    template std::vector<std::pair<dealii::types::global_dof_index, double>>
+    GrainModel<2>::lateral_strain_form() const;
     template double
     GrainModel<2>::grain_energy(const VectorType &u) const;
     template double

@@ -93,6 +93,27 @@ namespace grainczm
                         "staged: move for a stage (Run/Number of steps "
                         "stages), stop and cycle to equilibrium, as in the "
                         "seed; continuous: never stop.");
+      prm.declare_entry(
+        "Stage control",
+        "platen",
+        Patterns::Selection("platen|lateral strain"),
+        "platen: every stage moves the top platen by its increment and holds "
+        "it there while the model cycles. lateral strain: so until a stage "
+        "widens the specimen 1.25 times as fast against its shortening as "
+        "the first (elastic) stage did (the cracks dilate it) or falls from "
+        "the peak; from then on each stage raises the lateral strain by as "
+        "much as the first stage did and holds it there, the platen "
+        "following a servo, as laboratories follow a brittle failure by the "
+        "circumferential strain (class II: the platen may go back). No "
+        "static corrections then. A specimen without sides (the disc) "
+        "stays under platen control "
+        "(doc/explicit.md).");
+      prm.declare_entry("Lateral servo time (s)",
+                        "5e-5",
+                        Patterns::Double(0),
+                        "Under lateral strain control the platen moves at "
+                        "(target - lateral strain) x height / this time, at "
+                        "most at twice the Platen velocity, in s.");
       prm.declare_entry("Unbalanced force tolerance",
                         "1e-5",
                         Patterns::Double(0),
@@ -178,6 +199,8 @@ namespace grainczm
       nodal_mass_scaling        = prm.get_double("Nodal mass scaling");
       platen_velocity           = prm.get_double("Platen velocity (m/s)");
       staged                    = prm.get("Loading") == "staged";
+      lateral_control           = prm.get("Stage control") == "lateral strain";
+      lateral_servo_time        = prm.get_double("Lateral servo time (s)");
       unbalanced_tolerance      = prm.get_double("Unbalanced force tolerance");
       max_cycling_time = prm.get_double("Maximum cycling time per stage (s)");
       platen_force_tolerance = prm.get_double("Platen force tolerance");
@@ -199,6 +222,13 @@ namespace grainczm
       if (!(max_cycling_time > 0))
         throw InputError("Explicit/Maximum cycling time per stage (s) must "
                          "be > 0: a stage must be allowed to settle.");
+      if (lateral_control && !staged)
+        throw InputError("Explicit/Stage control = lateral strain needs "
+                         "Explicit/Loading = staged: it holds a stage's "
+                         "lateral strain while the model cycles.");
+      if (!(lateral_servo_time > 0))
+        throw InputError("Explicit/Lateral servo time (s) must be > 0: the "
+                         "platen's response to the lateral strain.");
       if (!(mass_scaling > 0))
         throw InputError("Explicit/Mass scaling must be > 0.");
     }
@@ -225,6 +255,9 @@ namespace grainczm
       const double *m = mass.trilinos_vector()[0];
       for (unsigned int i = 0; i < n; ++i)
         free_inverse_mass[i] = free_mask[i] / m[i];
+      for (const auto &[dof, weight] : model.lateral_strain_form())
+        if (map.MyGID(static_cast<int>(dof)))
+          lateral_weights.emplace_back(map.LID(static_cast<int>(dof)), weight);
       n_free = dealii::Utilities::MPI::sum(std::accumulate(free_mask.begin(),
                                                            free_mask.end(),
                                                            0.),
@@ -481,17 +514,22 @@ namespace grainczm
             advance([](double, double, unsigned int) { return 0.; });
             break;
         }
+      double lateral = 0;
+      for (const auto &[i, weight] : lateral_weights)
+        lateral += weight * x[i];
       // One reduction per step for every global figure the step needs.
       const auto   boundary_local = model.local_boundary_force_sums();
-      const double local[5]       = {sum_force,
+      const double local[6]       = {sum_force,
                                      0.5 * kinetic,
                                      dissipated,
                                      boundary_local.first,
-                                     boundary_local.second};
-      double       global[5];
-      dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 5),
+                                     boundary_local.second,
+                                     lateral};
+      double       global[6];
+      dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 6),
                                   model.get_communicator(),
-                                  dealii::ArrayView<double>(global, 5));
+                                  dealii::ArrayView<double>(global, 6));
+      last_lateral                = global[5];
       const double kinetic_energy = global[1];
       damping_energy += global[2];
       last_ratio   = ratio_of_sums(global[0], global[3], global[4]);
@@ -512,8 +550,9 @@ namespace grainczm
       StageResult result;
       // What the interfaces dissipated before the stage, if its cycles may
       // be corrected: the scale of its cracks' growth.
-      const double stage_dissipation =
-        corrector && last_stage_equilibrated ? model.dissipated_energy() : 0.;
+      const bool correct =
+        corrector && last_stage_equilibrated && !lateral_held;
+      const double stage_dissipation = correct ? model.dissipated_energy() : 0.;
       // Whole steps at (about) the platen velocity; if Delta t changed on
       // the way the platen is put on the target at the end.
       const double       target   = platen + increment;
@@ -529,18 +568,39 @@ namespace grainczm
         out << "unbalanced ratio " << last_ratio;
         return out.str();
       };
+      // Under lateral control the target rises over the moving steps.
+      const double lateral_start = lateral_target,
+                   lateral_increment =
+                     lateral_pace * increment / model.height();
+      const auto moving_speed = [&](const unsigned int s) {
+        if (!lateral_held)
+          return speed;
+        lateral_target =
+          lateral_start + lateral_increment * (s + 1.) / n_moving;
+        return servo_speed(lateral_target);
+      };
+      const auto holding_speed = [&]() {
+        return lateral_held ? servo_speed(lateral_target) : 0.;
+      };
+      const auto on_target = [&]() {
+        return !lateral_held || std::abs(lateral_target - last_lateral) <=
+                                  0.01 * std::abs(lateral_increment);
+      };
       for (unsigned int s = 0; s < n_moving; ++s)
         {
-          step(speed);
+          step(moving_speed(s));
           if (s % report_every == 0)
             progress([&]() {
               return "moving, " + std::to_string(s + 1) + " of " +
                      std::to_string(n_moving) + " time steps, " + ratio_text();
             });
         }
-      platen = target;
-      model.set_platen_shortening(platen);
-      model.apply_boundary_values(u);
+      if (!lateral_held)
+        {
+          platen = target;
+          model.set_platen_shortening(platen);
+          model.apply_boundary_values(u);
+        }
       result.moving_steps = n_moving;
       // Static corrections: at the first cycle, then after each interval,
       // which doubles after a step that was not kept. Once the cracks have
@@ -549,18 +609,16 @@ namespace grainczm
       unsigned int next_correction = 0, wait = parameters.correction_interval;
       bool         cracks_stopped     = false;
       double       window_dissipation = 0.;
-      if (corrector)
+      if (correct)
         {
           corrector->start_stage();
-          if (last_stage_equilibrated)
-            window_dissipation = model.dissipated_energy();
+          window_dissipation = model.dissipated_energy();
         }
       const double cycling_start = current_time;
       if (parameters.staged)
         while (current_time - cycling_start < parameters.max_cycling_time)
           {
-            if (corrector && last_stage_equilibrated &&
-                !(last_ratio < parameters.unbalanced_tolerance))
+            if (correct && !(last_ratio < parameters.unbalanced_tolerance))
               {
                 if (result.cycling_steps > 0 &&
                     result.cycling_steps % parameters.correction_interval == 0)
@@ -588,9 +646,10 @@ namespace grainczm
                     next_correction += wait;
                   }
               }
-            step(0.);
+            step(holding_speed());
             ++result.cycling_steps;
-            const bool ratio_met = last_ratio < parameters.unbalanced_tolerance;
+            const bool ratio_met =
+              last_ratio < parameters.unbalanced_tolerance && on_target();
             if (ratio_met && parameters.platen_force_tolerance > 0.)
               last_platen_difference = platen_force_difference();
             if (ratio_met && (parameters.platen_force_tolerance == 0. ||
@@ -624,7 +683,7 @@ namespace grainczm
       result.unbalanced_ratio        = last_ratio;
       result.platen_force_difference = platen_force_difference();
       result.equilibrated =
-        last_ratio < parameters.unbalanced_tolerance &&
+        last_ratio < parameters.unbalanced_tolerance && on_target() &&
         (!parameters.staged || parameters.platen_force_tolerance == 0. ||
          std::abs(result.platen_force_difference) <
            parameters.platen_force_tolerance);
@@ -640,6 +699,49 @@ namespace grainczm
         return 0.; // a user's supports: no two platens to compare
       const double top = model.top_reaction(), bottom = model.bottom_reaction();
       return top + bottom != 0 ? 2 * (top - bottom) / (top + bottom) : 0.;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::servo_speed(const double target) const
+    {
+      const double limit = 2 * parameters.platen_velocity;
+      return std::clamp((target - last_lateral) * model.height() /
+                          parameters.lateral_servo_time,
+                        -limit,
+                        limit);
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::hold_lateral_strain(const double pace)
+    {
+      AssertThrow(pace > 0, dealii::ExcMessage("the lateral pace must be > 0"));
+      lateral_held   = true;
+      lateral_pace   = pace;
+      lateral_target = model.lateral_strain(u);
+      last_lateral   = lateral_target;
+    }
+
+    template <int dim>
+    bool
+    ExplicitDynamics<dim>::holds_lateral_strain() const
+    {
+      return lateral_held;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::lateral_strain_target() const
+    {
+      return lateral_target;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::lateral_strain() const
+    {
+      return last_lateral;
     }
 
     template <int dim>
@@ -721,7 +823,8 @@ namespace grainczm
                                 v = Model::owned_entries(velocity);
       archive << displacement << v << dt << current_time << platen
               << damping_energy << last_ratio << last_kinetic << steps << report
-              << last_stage_equilibrated;
+              << last_stage_equilibrated << lateral_held << lateral_pace
+              << lateral_target << last_lateral;
     }
 
     template <int dim>
@@ -735,7 +838,8 @@ namespace grainczm
           boost::archive::binary_iarchive archive(in);
           archive >> displacement >> v >> dt >> current_time >> platen >>
             damping_energy >> last_ratio >> last_kinetic >> steps >> report >>
-            last_stage_equilibrated;
+            last_stage_equilibrated >> lateral_held >> lateral_pace >>
+            lateral_target >> last_lateral;
         }
       catch (const std::exception &error)
         {

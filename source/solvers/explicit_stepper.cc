@@ -10,6 +10,7 @@
 #include <cmath>
 #include <deque>
 #include <functional>
+#include <iomanip>
 #include <sstream>
 
 namespace grainczm
@@ -18,6 +19,19 @@ namespace grainczm
   {
     namespace
     {
+      /// Under Explicit/Stage control = lateral strain, the stages hold the
+      /// lateral strain once one widens the specimen this many times as fast
+      /// against its shortening as the first (elastic) stage did: the
+      /// cracks' dilation has begun (doc/explicit.md).
+      constexpr double dilation_onset = 1.25;
+      /// Under lateral control a stage that ends in equilibrium and has not
+      /// lost stress lets the next one be twice as long, up to
+      /// max_lateral_stretch stages; one that does not settle or falls by
+      /// more than this fraction of its starting stress takes the next back
+      /// to one.
+      constexpr double lateral_stage_fall  = 0.1;
+      constexpr double max_lateral_stretch = 8.;
+
       /**
        * The explicit solver's stages behind the Stepper interface: the
        * platens move by the nominal increment, then the model cycles. A
@@ -38,6 +52,9 @@ namespace grainczm
             , increment(loading.final_displacement / loading.n_steps)
             , refinements(parameters.peak_refinements)
             , peak_drop(parameters.peak_drop)
+            , lateral_control(parameters.lateral_control &&
+                              model.has_platens() &&
+                              !model.lateral_strain_form().empty())
         {}
 
         std::string
@@ -65,16 +82,27 @@ namespace grainczm
           std::ostringstream report;
           report << "Explicit: " << solver.time_step_report()
                  << "; K_grains u by " << model.grain_product() << "\n";
+          if (lateral_control)
+            report << "Explicit: stages under platen control until the "
+                      "specimen dilates or falls from the peak, then under "
+                      "lateral strain control\n";
           return report.str();
         }
 
         bool
         reached_end(const unsigned int) const override
         {
-          // By the platen's position: refined stages are shorter.
+          // By the platen's position: refined stages are shorter. Under
+          // lateral control the platen may go back: the run also ends once
+          // the target lateral strain reaches the final axial strain.
+          const double final_strain =
+            std::abs(loading.final_displacement) / model.height();
           return pending.empty() &&
-                 std::abs(solver.platen_displacement()) >=
-                   std::abs(loading.final_displacement) * (1 - 1e-9);
+                 (std::abs(solver.platen_displacement()) >=
+                    std::abs(loading.final_displacement) * (1 - 1e-9) ||
+                  (solver.holds_lateral_strain() &&
+                   solver.lateral_strain_target() >=
+                     final_strain * (1 - 1e-9)));
         }
 
         StepOutcome
@@ -83,6 +111,10 @@ namespace grainczm
           StepOutcome        outcome;
           std::ostringstream notes;
           StageResult        result;
+          const double       platen_before = solver.platen_displacement();
+          const double       lateral_before =
+            model.lateral_strain(solver.displacement());
+          const double stress_before = std::abs(stress());
           while (true)
             {
               double stage = increment;
@@ -95,8 +127,8 @@ namespace grainczm
               // may be taken again: its start is kept in memory.
               const double start_stress = std::abs(stress());
               const bool   can_halve =
-                refinements > 0 && start_stress > 0 &&
-                start_stress >= peak * (1 - 1e-12) &&
+                !solver.holds_lateral_strain() && refinements > 0 &&
+                start_stress > 0 && start_stress >= peak * (1 - 1e-12) &&
                 std::abs(stage) >
                   std::abs(increment) / std::pow(2., refinements) * (1 + 1e-9);
               std::stringstream start;
@@ -110,7 +142,9 @@ namespace grainczm
               };
               // A stage that will be taken again is not cycled to its end.
               result =
-                solver.run_stage(stage,
+                solver.run_stage(solver.holds_lateral_strain() ?
+                                   stage * lateral_stretch :
+                                   stage,
                                  progress_report,
                                  can_halve ? std::function<bool()>(fell) :
                                              std::function<bool()>());
@@ -133,6 +167,46 @@ namespace grainczm
               pending.push_front(stage / 2);
               pending.push_front(stage / 2);
             }
+          if (solver.holds_lateral_strain())
+            {
+              const double start = stress_before, end = std::abs(stress());
+              if (result.equilibrated && end >= start)
+                lateral_stretch =
+                  std::min(2 * lateral_stretch, max_lateral_stretch);
+              else if (!result.equilibrated ||
+                       end < (1 - lateral_stage_fall) * start)
+                lateral_stretch = 1.;
+            }
+          else if (lateral_control)
+            {
+              // Dilation: the volumetric strain (axial less lateral) fell.
+              const double axial =
+                             (solver.platen_displacement() - platen_before) /
+                             model.height(),
+                           lateral =
+                             model.lateral_strain(solver.displacement()) -
+                             lateral_before;
+              const double pace = axial > 0 ? lateral / axial : 0.;
+              const bool   dilates =
+                lateral_pace > 0 && pace >= dilation_onset * lateral_pace;
+              const bool fell = std::abs(stress()) < (1 - peak_drop) * peak;
+              if (!(lateral_pace > 0) && pace > 0)
+                lateral_pace = pace;
+              else if (dilates || fell)
+                {
+                  solver.hold_lateral_strain(lateral_pace);
+                  notes << "from the next stage on under lateral strain "
+                           "control, each stage widening the specimen by "
+                        << lateral_pace
+                        << " of a stage's axial strain (the first stage's "
+                           "ratio): the stage "
+                        << (dilates ? "widened the specimen " +
+                                        std::to_string(pace / lateral_pace) +
+                                        " times as fast as the first" :
+                                      std::string("fell from the peak"))
+                        << "\n";
+                }
+            }
           outcome.notes               = notes.str();
           outcome.platen_displacement = solver.platen_displacement();
           const double external       = model.external_work();
@@ -153,7 +227,7 @@ namespace grainczm
           std::ostringstream details;
           details << "  steps " << result.moving_steps << " + "
                   << result.cycling_steps << " cycles, unbalanced "
-                  << result.unbalanced_ratio
+                  << result.unbalanced_ratio << lateral_text()
                   << (result.corrections_tried > 0 ?
                         ", corrections " +
                           std::to_string(result.corrections_kept) + "/" +
@@ -204,7 +278,8 @@ namespace grainczm
         {
           solver.write_state(out);
           boost::archive::binary_oarchive archive(out);
-          archive << pending << peak << undone_steps;
+          archive << pending << peak << undone_steps << lateral_pace
+                  << lateral_stretch;
         }
 
         void
@@ -214,7 +289,8 @@ namespace grainczm
           try
             {
               boost::archive::binary_iarchive archive(in);
-              archive >> pending >> peak >> undone_steps;
+              archive >> pending >> peak >> undone_steps >> lateral_pace >>
+                lateral_stretch;
             }
           catch (const std::exception &error)
             {
@@ -254,6 +330,19 @@ namespace grainczm
         }
 
       private:
+        /// Under lateral control: the lateral strain and its target.
+        std::string
+        lateral_text() const
+        {
+          if (!solver.holds_lateral_strain())
+            return "";
+          std::ostringstream text;
+          text << std::scientific << std::setprecision(6) << ", lateral strain "
+               << solver.lateral_strain() << " (target "
+               << solver.lateral_strain_target() << ")";
+          return text.str();
+        }
+
         /// The axial stress now (collective).
         double
         stress() const
@@ -267,6 +356,12 @@ namespace grainczm
         double                increment;
         unsigned int          refinements;
         double                peak_drop;
+        /// Explicit/Stage control = lateral strain, on a specimen with sides.
+        bool lateral_control;
+        /// d epsilon_l / d epsilon_a of the first stage [-]; 0 before it.
+        double lateral_pace = 0.;
+        /// The next lateral stage's length in stages [-].
+        double lateral_stretch = 1.;
         /// The halves still to take, first the next one [m].
         std::deque<double> pending;
         /// The largest |axial stress| at a stage's end so far [Pa].

@@ -385,6 +385,11 @@ namespace grainczm
       /// Mean lateral strain: (mean u_x on the right - on the left) / width.
       double
       lateral_strain(const VectorType &u) const;
+      /// lateral_strain() as a linear form: (DoF, weight) pairs with
+      /// lateral_strain(u) = sum of weight x u[DoF]; empty if the specimen
+      /// has no left and right sides (a disc).
+      std::vector<std::pair<dealii::types::global_dof_index, double>>
+      lateral_strain_form() const;
 
       /// Elastic energy in the grains, 1/2 u.K_grains.u [J/m].
       double

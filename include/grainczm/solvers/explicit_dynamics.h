@@ -40,9 +40,13 @@ namespace grainczm
       double viscous_damping = 0.;  ///< c [1/s]
       double mass_scaling    = 1.;  ///< densities multiplied by [-]
       double nodal_mass_scaling =
-        0.5; ///< target step over the median DoF's [-]
-      double platen_velocity      = 0.02; ///< [m/s]
-      bool   staged               = true; ///< stop and cycle after each stage
+        0.5;                         ///< target step over the median DoF's [-]
+      double platen_velocity = 0.02; ///< [m/s]
+      bool   staged          = true; ///< stop and cycle after each stage
+      /// Stages hold the lateral strain once the specimen dilates.
+      bool lateral_control = false;
+      /// The platen servo's time constant under lateral control [s].
+      double lateral_servo_time   = 5e-5;
       double unbalanced_tolerance = 1e-5; ///< mean unbalanced-force ratio
       /// Simulated time a stage may cycle with the platens stopped [s].
       double max_cycling_time = 3.6e-3;
@@ -119,6 +123,30 @@ namespace grainczm
                 const ProgressReport        &progress = ProgressReport(),
                 const std::function<bool()> &give_up  = {});
 
+      /**
+       * From now on the stages hold the lateral strain instead of the
+       * platen: run_stage(increment) raises the target lateral strain,
+       * starting from the present one, by @p pace x increment / height
+       * (with pace the elastic d epsilon_l / d epsilon_a, as far as a
+       * platen stage widens the elastic specimen), over the moving steps
+       * of a platen stage, and holds
+       * it while the model cycles; each step the platen moves at (target -
+       * lateral strain) x height / Explicit/Lateral servo time, at most at
+       * twice the platen velocity either way. The stage ends once the
+       * target is met to 1 % of its increment besides the usual tests.
+       * No static corrections then. Collective.
+       */
+      void
+      hold_lateral_strain(const double pace);
+      bool
+      holds_lateral_strain() const;
+      /// The target lateral strain under lateral control [-].
+      double
+      lateral_strain_target() const;
+      /// The mean lateral strain of the last step [-].
+      double
+      lateral_strain() const;
+
       double
       time() const;
       double
@@ -162,6 +190,9 @@ namespace grainczm
       /// One central-difference step with the platens moving at @p speed.
       void
       step(const double speed);
+      /// The platen speed the lateral servo asks for, toward @p target.
+      double
+      servo_speed(const double target) const;
       void
       update_time_step();
       void
@@ -222,6 +253,11 @@ namespace grainczm
       /// Whether the last stage ended in equilibrium: only then may the
       /// next one be corrected statically.
       bool last_stage_equilibrated = true;
+      /// The lateral strain as (local entry, weight) pairs of this process.
+      std::vector<std::pair<unsigned int, double>> lateral_weights;
+      /// Lateral control: on, the target, the last step's lateral strain.
+      bool   lateral_held = false;
+      double lateral_pace = 1., lateral_target = 0., last_lateral = 0.;
     };
   } // namespace Solvers
 } // namespace grainczm
