@@ -24,12 +24,9 @@ namespace grainczm
       /// against its shortening as the first (elastic) stage did: the
       /// cracks' dilation has begun (doc/explicit.md).
       constexpr double dilation_onset = 1.25;
-      /// Under lateral control a stage that ends in equilibrium and has not
-      /// lost stress lets the next one be twice as long, up to
-      /// max_lateral_stretch stages; one that does not settle or falls by
-      /// more than this fraction of its starting stress takes the next back
-      /// to one.
-      constexpr double lateral_stage_fall  = 0.1;
+      /// Under lateral control a stage that ends in equilibrium lets the
+      /// next one be twice as long, up to max_lateral_stretch stages; one
+      /// that does not settle takes the next back to one.
       constexpr double max_lateral_stretch = 8.;
 
       /**
@@ -114,7 +111,6 @@ namespace grainczm
           const double       platen_before = solver.platen_displacement();
           const double       lateral_before =
             model.lateral_strain(solver.displacement());
-          const double stress_before = std::abs(stress());
           while (true)
             {
               double stage = increment;
@@ -169,13 +165,10 @@ namespace grainczm
             }
           if (solver.holds_lateral_strain())
             {
-              const double start = stress_before, end = std::abs(stress());
-              if (result.equilibrated && end >= start)
-                lateral_stretch =
-                  std::min(2 * lateral_stretch, max_lateral_stretch);
-              else if (!result.equilibrated ||
-                       end < (1 - lateral_stage_fall) * start)
-                lateral_stretch = 1.;
+              lateral_stretch =
+                result.equilibrated ?
+                  std::min(2 * lateral_stretch, max_lateral_stretch) :
+                  1.;
             }
           else if (lateral_control)
             {
