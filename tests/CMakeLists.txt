@@ -338,6 +338,12 @@ add_test(NAME cli.ucs_lateral_control_on_target
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.ucs_lateral_control_on_target PROPERTIES
   FIXTURES_REQUIRED ucs_lateral_control)
+add_test(NAME cli.resume_lateral_control
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_resume_lateral.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.resume_lateral_control PROPERTIES
+  PASS_REGULAR_EXPRESSION "resumed lateral run identical to the straight one")
 # A suite of some tests only runs them and marks what it cannot measure.
 add_test(NAME cli.suite_full_triangles
   COMMAND bash -c "'$<TARGET_FILE:grainczm>' suite '${CMAKE_SOURCE_DIR}/tests/cli/suite_full_triangles.prm' > /dev/null && grep -E '^ +set Element type += triangle' output/test_suite_full_triangles/brazilian/parameters.prm"
