@@ -343,6 +343,7 @@ add_test(NAME cli.resume_lateral_control
           ${CMAKE_SOURCE_DIR}/tests/cli
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.resume_lateral_control PROPERTIES
+  FIXTURES_REQUIRED ucs_lateral_control
   PASS_REGULAR_EXPRESSION "resumed lateral run identical to the straight one")
 # A suite of some tests only runs them and marks what it cannot measure.
 add_test(NAME cli.suite_full_triangles

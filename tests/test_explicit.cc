@@ -284,7 +284,6 @@ TEST(Explicit, LateralStrainControlEndsAtThePlatenStageWithThatLateralStrain)
   Solvers::ExplicitParameters parameters;
   parameters.unbalanced_tolerance = 1e-7;
   parameters.max_cycling_time     = 1.;
-  parameters.lateral_control      = true;
   Solvers::ExplicitDynamics<2> solver(*specimen.model, parameters);
   solver.hold_lateral_strain(1.);
   const double height  = specimen.model->height();

@@ -514,9 +514,11 @@ namespace grainczm
             advance([](double, double, unsigned int) { return 0.; });
             break;
         }
+      // The lateral strain only where the servo reads it.
       double lateral = 0;
-      for (const auto &[i, weight] : lateral_weights)
-        lateral += weight * x[i];
+      if (lateral_held)
+        for (const auto &[i, weight] : lateral_weights)
+          lateral += weight * x[i];
       // One reduction per step for every global figure the step needs.
       const auto   boundary_local = model.local_boundary_force_sums();
       const double local[6]       = {sum_force,
@@ -529,7 +531,8 @@ namespace grainczm
       dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 6),
                                   model.get_communicator(),
                                   dealii::ArrayView<double>(global, 6));
-      last_lateral                = global[5];
+      if (lateral_held)
+        last_lateral = global[5];
       const double kinetic_energy = global[1];
       damping_energy += global[2];
       last_ratio   = ratio_of_sums(global[0], global[3], global[4]);

@@ -109,8 +109,11 @@ namespace grainczm
           std::ostringstream notes;
           StageResult        result;
           const double       platen_before = solver.platen_displacement();
-          const double       lateral_before =
-            model.lateral_strain(solver.displacement());
+          // What the dilation test compares, before the switch only.
+          const bool watch_dilation =
+            lateral_control && !solver.holds_lateral_strain();
+          const double lateral_before =
+            watch_dilation ? model.lateral_strain(solver.displacement()) : 0.;
           while (true)
             {
               double stage = increment;
@@ -170,7 +173,7 @@ namespace grainczm
                   std::min(2 * lateral_stretch, max_lateral_stretch) :
                   1.;
             }
-          else if (lateral_control)
+          else if (watch_dilation)
             {
               // Dilation: the volumetric strain (axial less lateral) fell.
               const double axial =

@@ -129,10 +129,10 @@ namespace grainczm
        * starting from the present one, by @p pace x increment / height
        * (with pace the elastic d epsilon_l / d epsilon_a, as far as a
        * platen stage widens the elastic specimen), over the moving steps
-       * of a platen stage, and holds
-       * it while the model cycles; each step the platen moves at (target -
-       * lateral strain) x height / Explicit/Lateral servo time, at most at
-       * twice the platen velocity either way. The stage ends once the
+       * of a platen stage, and holds it while the model cycles; each step
+       * the platen moves at (target - lateral strain) x height /
+       * Explicit/Lateral servo time, at most at twice the platen velocity
+       * either way. The stage ends once the
        * target is met to 1 % of its increment besides the usual tests.
        * No static corrections then. Collective.
        */
@@ -143,7 +143,7 @@ namespace grainczm
       /// The target lateral strain under lateral control [-].
       double
       lateral_strain_target() const;
-      /// The mean lateral strain of the last step [-].
+      /// The mean lateral strain of the last step under lateral control [-].
       double
       lateral_strain() const;
 
