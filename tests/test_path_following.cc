@@ -424,6 +424,18 @@ TEST(PathFollowing, RelaxationCarriesTheBarOverItsSnapBackInEnergyBalance)
       // error, of the order of the target.
       EXPECT_LT(std::abs(balance_error), 1.5 * target);
       balance_errors.push_back(std::abs(balance_error));
+      // The platen moves in a relaxation's first step only (the shortest
+      // step that erred) and then waits for the crack: a creeping platen
+      // would make the dashpots' pseudo-time a loading rate.
+      unsigned int waiting = 0;
+      for (unsigned int i = 1; i < run.relaxing.size(); ++i)
+        if (run.relaxing[i] && run.relaxing[i - 1])
+          {
+            EXPECT_EQ(run.end_displacement[i], run.end_displacement[i - 1])
+              << "relaxation step " << i;
+            ++waiting;
+          }
+      EXPECT_GT(waiting, 0u);
     }
   // The balance's error is IMPL-EX's: it falls with the target (measured:
   // 2.9 % and 1.35 % at 0.05 and 0.0125).

@@ -17,7 +17,7 @@ namespace grainczm
     {
       std::ostringstream notes;
       if (relaxation_factor > 0)
-        return relax(u, notes, timer);
+        return relax(u, notes, timer, false);
       PathStep          step;
       Model::VectorType trial = model.create_vector();
       const double      shortest =
@@ -69,7 +69,7 @@ namespace grainczm
                     << parameters.relaxation_factor
                     << " times the interface stiffness\n";
               relaxation_factor = parameters.relaxation_factor;
-              return relax(u, notes, timer);
+              return relax(u, notes, timer, true);
             }
           if (!failure.empty())
             {
@@ -103,22 +103,26 @@ namespace grainczm
     PathStep
     PathFollowing<dim>::relax(Model::VectorType   &u,
                               std::ostringstream  &notes,
-                              dealii::TimerOutput *timer)
+                              dealii::TimerOutput *timer,
+                              const bool           first)
     {
       PathStep          step;
       Model::VectorType trial = model.create_vector();
-      // The shortest platen step: the cracks run at a nearly fixed platen;
-      // in viscous loading the one the step error allows, but only once the
-      // dashpots of the last step carry no more than the bound: a platen
-      // that moves on while they hold the sliding boundaries reloads the
-      // specimen almost elastically (doc/path_following.md).
+      // The first step of a relaxation takes the shortest platen step that
+      // erred; the platen then waits until the cracks have arrested, so that
+      // the dashpots' pseudo-time is no loading rate. In viscous loading the
+      // platen takes the step the error allows, but only once the dashpots
+      // of the last step carry no more than the bound: a platen that moves
+      // on while they hold the sliding boundaries reloads the specimen
+      // almost elastically (doc/path_following.md).
       const double shortest =
         parameters.minimum_step_fraction * std::abs(displacement_increment);
       const bool   load   = viscous_loading.loading(last_imbalance);
       const double target = parameters.target_step_error;
       double       increment =
-        std::copysign(load ? step_fraction * std::abs(displacement_increment) :
-                             shortest,
+        std::copysign(load  ? step_fraction * std::abs(displacement_increment) :
+                      first ? shortest :
+                              0.,
                       displacement_increment);
       // Beyond these the dashpots hold the interfaces rigid, or no longer
       // act.
@@ -216,6 +220,7 @@ namespace grainczm
     template PathStep
     PathFollowing<2>::relax(Model::VectorType &,
                             std::ostringstream &,
-                            dealii::TimerOutput *);
+                            dealii::TimerOutput *,
+                            const bool);
   } // namespace Solvers
 } // namespace grainczm

@@ -240,8 +240,9 @@ namespace grainczm
       advance_impl_ex(Model::VectorType &u, dealii::TimerOutput *timer);
 
       /**
-       * A relaxation step: the shortest platen step with dashpots beside
-       * the interface law (ImplExRelaxation), stiffer
+       * A relaxation step with dashpots beside the interface law
+       * (ImplExRelaxation): the `first` of a relaxation takes the shortest
+       * platen step, the others hold the platen; the dashpots are stiffer
        * until the step converges within the error, softer after steps
        * that stay below it. Relaxation ends when the dashpots carry less
        * than Relaxation tolerance of the reactions: the state is then a
@@ -255,7 +256,7 @@ namespace grainczm
        * the shortest, twice as many at each recurrence before a platen
        * step succeeds; as the explicit solver moves its platen on in the
        * next stage when the cycling did not reach equilibrium. Within a
-       * spell the platen waits (the shortest step) while the dashpots
+       * spell the platen waits while the dashpots
        * carry more than Viscous loading imbalance of the reactions, and a
        * loading step that leaves them more than twice it is redone shorter
        * (ViscousLoading), so that the dashpots carry little of the load
@@ -264,7 +265,8 @@ namespace grainczm
       PathStep
       relax(Model::VectorType   &u,
             std::ostringstream  &notes,
-            dealii::TimerOutput *timer);
+            dealii::TimerOutput *timer,
+            const bool           first);
 
       /// Bordered Newton under the dissipation, jump or Crisfield
       /// constraint.
