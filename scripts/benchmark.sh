@@ -36,6 +36,43 @@ if [ "${1:-}" = full-size ]; then
   exit 0
 fi
 
+# The implicit solver against the explicit one on the factor-2 UCS and the
+# full-size disc (issue 22), one process each, side by side:
+#   bash scripts/benchmark.sh cross-check
+# prints both peaks, how far apart they are, and each run's wall time.
+if [ "${1:-}" = cross-check ]; then
+  peak_at() {
+    awk -F, 'NR > 1 && $3 > p { p = $3; d = $2 } END { printf "%.6g %.4g", p / 1e6, d * 1e6 }' "$1"
+  }
+  timed() {
+    local start
+    start=$(date +%s)
+    "$@" > /dev/null
+    echo $(( $(date +%s) - start ))
+  }
+  compare() {
+    read -r pe de <<< "$(peak_at "$2")"
+    read -r pi di <<< "$(peak_at "$4")"
+    echo "$1: explicit peak $pe MPa at $de um ($3 s), implicit $pi MPa at $di um ($5 s):" \
+      "$(awk -v e="$pe" -v i="$pi" 'BEGIN { printf "%+.2f %%", 100 * (i / e - 1) }')"
+  }
+  echo "factor-2 UCS on triangles, side by side on one process each"
+  timed ./build/grainczm run prm/studies/ucs_factor_2_triangles_peak.prm > /tmp/grainczm_explicit_s &
+  timed ./build/grainczm run prm/benchmarks/implicit_ucs_factor_2_triangles.prm > /tmp/grainczm_implicit_s
+  wait
+  compare "factor-2 UCS (axial stress)" output/studies/ucs_factor_2_triangles_peak/statistics.csv \
+    "$(cat /tmp/grainczm_explicit_s)" output/benchmarks/implicit_ucs_factor_2_triangles/statistics.csv \
+    "$(cat /tmp/grainczm_implicit_s)"
+  echo "full-size disc, side by side on one process each"
+  timed ./build/grainczm suite prm/benchmarks/suite_full_brazilian.prm > /tmp/grainczm_explicit_s &
+  timed ./build/grainczm suite prm/benchmarks/suite_full_brazilian_implicit.prm > /tmp/grainczm_implicit_s
+  wait
+  compare "full-size disc (P/D; the BTS is 2/pi of it)" \
+    output/benchmarks/suite_full_brazilian/brazilian/statistics.csv "$(cat /tmp/grainczm_explicit_s)" \
+    output/benchmarks/suite_full_brazilian_implicit/brazilian/statistics.csv "$(cat /tmp/grainczm_implicit_s)"
+  exit 0
+fi
+
 ./build/benchmark_law prm/benchmarks/law.prm
 
 echo
