@@ -115,6 +115,50 @@ TEST(Lab, TangentIgnoresRowsCrowdedAtOneStrain)
   EXPECT_LT(unweighted, 0.8 * E);
 }
 
+// A crack run between 50 % and 60 % of the peak (the stress falls at a held
+// platen while the specimen dilates), after which the specimen reloads on a
+// softer, dilating branch: the tangent at 50 % is the elastic branch's, so
+// the window ends at the first fall above 50 % (the implicit quick UCS had
+// 25.9 GPa and 0.62 from a window that took in such a run).
+TEST(Lab, TangentConstantsEndAtACrackRunAboveHalfThePeak)
+{
+  const double E = 64e9, nu = 1. / 3, peak = 200 * MPa;
+  LoadingCurve curve;
+  const auto   add =
+    [&](const double axial, const double stress, const double lateral) {
+      curve.axial_strain.push_back(axial);
+      curve.axial_stress.push_back(stress);
+      curve.lateral_strain.push_back(lateral);
+      curve.tensile_cracks.push_back(0);
+      curve.shear_cracks.push_back(0);
+    };
+  // Elastic to 110 MPa in 2 MPa rows.
+  for (double sigma = 0; sigma <= 110 * MPa + 1; sigma += 2 * MPa)
+    add(sigma / E, sigma, nu * sigma / E);
+  const double held = 110 * MPa / E, held_lateral = nu * held;
+  // The run: 20 rows at the same axial strain, down 5 %, the sides out.
+  for (unsigned int k = 1; k <= 20; ++k)
+    add(held,
+        110 * MPa * (1 - 0.05 * k / 20),
+        held_lateral * (1 + 1.5 * k / 20));
+  // Reloading at a third of the modulus, dilating at three times nu, to the
+  // peak; then the fall that makes it one.
+  for (double sigma = 106 * MPa; sigma <= peak + 1; sigma += 2 * MPa)
+    {
+      const double extra = (sigma - 104.5 * MPa) / (E / 3);
+      add(held + extra, sigma, 2.5 * held_lateral + 3 * nu * extra);
+    }
+  add(curve.axial_strain.back() + 1e-4,
+      0.5 * peak,
+      curve.lateral_strain.back() + 1e-3);
+  const auto found = find_peak(curve.axial_stress);
+  ASSERT_TRUE(found.found);
+  ASSERT_NEAR(found.stress, peak, 1e-6 * peak);
+  const auto apparent = tangent_constants(curve, found.stress);
+  EXPECT_NEAR(apparent.modulus, E, 1e-6 * E);
+  EXPECT_NEAR(apparent.poisson, nu, 1e-6);
+}
+
 TEST(Lab, PeakOnlyWhenTheCurveFalls)
 {
   EXPECT_FALSE(find_peak({1., 2., 3., 4.}).found);

@@ -122,16 +122,24 @@ namespace grainczm
       // would otherwise outweigh the rest of the window.
       std::vector<double> strain, stress, lateral, weight;
       for (unsigned int i = 0; i < end; ++i)
-        if (std::abs(curve.axial_stress[i] - target) <= half_window * reference)
-          {
-            strain.push_back(curve.axial_strain[i]);
-            stress.push_back(curve.axial_stress[i]);
-            lateral.push_back(curve.lateral_strain[i]);
-            const double before = curve.axial_strain[i > 0 ? i - 1 : i];
-            const double after =
-              curve.axial_strain[i + 1 < curve.size() ? i + 1 : i];
-            weight.push_back(std::max(0., 0.5 * (after - before)));
-          }
+        {
+          // A crack run above the target (the stress falls) ends the window:
+          // the rows after it lie on a cracked branch, not the elastic one
+          // whose tangent is wanted.
+          if (i > 0 && curve.axial_stress[i - 1] >= target &&
+              curve.axial_stress[i] < curve.axial_stress[i - 1])
+            break;
+          if (std::abs(curve.axial_stress[i] - target) >
+              half_window * reference)
+            continue;
+          strain.push_back(curve.axial_strain[i]);
+          stress.push_back(curve.axial_stress[i]);
+          lateral.push_back(curve.lateral_strain[i]);
+          const double before = curve.axial_strain[i > 0 ? i - 1 : i];
+          const double after =
+            curve.axial_strain[i + 1 < curve.size() ? i + 1 : i];
+          weight.push_back(std::max(0., 0.5 * (after - before)));
+        }
       if (std::all_of(weight.begin(), weight.end(), [](const double w) {
             return w == 0.;
           }))
