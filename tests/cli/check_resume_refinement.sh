@@ -5,30 +5,14 @@
 # byte. The straight run is cli.brazilian_ends_at_split's.
 #   check_resume_refinement.sh <grainczm> <tests/cli folder>
 set -uo pipefail
+. "$(dirname "$0")/stop_explicit_run.sh"
 grainczm=$1 prm=$2
 fail() { echo "check_resume_refinement: $*"; exit 1; }
 straight=output/test_brazilian_split out=output/test_resume_refinement
 [ -s "$straight/statistics.csv" ] || fail "no straight run in $straight"
-rm -rf "$out" && mkdir -p "$out"
 # Stage 57 is the second accepted piece of a refined stage: a quarter and
 # an eighth of a stage are still pending after it.
-cat > "$out/first.prm" <<PRM
-include $(realpath "$prm")/run_brazilian_small_split.prm
-subsection Run
-  set Maximum steps    = 57
-  set Output directory = $out
-end
-PRM
-cat > "$out/rest.prm" <<PRM
-include first.prm
-subsection Run
-  set Maximum steps = 0
-  set Resume        = true
-end
-PRM
-"$grainczm" run "$out/first.prm" > /dev/null || fail "the first part failed"
-grep -q "Stopped after Run/Maximum steps = 57 stages" "$out/log.txt" ||
-  fail "the first part did not stop after 57 stages"
+stop_explicit_run "$grainczm" "$prm/run_brazilian_small_split.prm" "$out" 57
 # The stop must fall inside a refinement: stage 57 ends off the grid of
 # whole stages (nominal 0.5 um), else the test would not test the halves.
 awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
