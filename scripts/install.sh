@@ -13,6 +13,9 @@ packages=(
   libhdf5-dev             # statistics output
   numdiff                 # tolerant comparison of outputs
   openmpi-bin             # mpirun: runs on more than one process
+  libopenblas0-serial     # BLAS and LAPACK for MUMPS's factorizations: the
+                          # implicit solver's steps 1.6 times as fast as on
+                          # the reference BLAS (doc/performance.md)
   libgtest-dev            # unit tests
   clang-format            # scripts/check_format.sh
   python3 python3-matplotlib  # plots (scripts/plot_*.py)

@@ -319,7 +319,12 @@ namespace grainczm
         const double now = timer.wall_time();
         // The state first: a terminal line is cut to the terminal's width.
         std::ostringstream line;
-        line << name << " " << step + 1 << " of " << n_nominal;
+        // Adaptive (implicit) steps can outnumber the nominal ones.
+        line << name << " " << step + 1;
+        if (step < n_nominal)
+          line << " of " << n_nominal;
+        else
+          line << " (" << n_nominal << " nominal)";
         line.precision(4);
         if (step > 0 && model.has_platens())
           line << "; last " << last.stress * 1e-6 << " MPa, peak "

@@ -19,4 +19,8 @@ grep -qF $'\r\033[Kstage 2 of 3; ' <<< "$terminal" || fail "no line rewritten in
 # The step lines start on a clean line: the progress line is erased first.
 grep -qF $'\r\033[Kstage    1  displacement' <<< "$terminal" ||
   fail "a step line does not erase the progress line first"
+# Adaptive implicit steps outnumber the nominal ones: no "step 5 of 2".
+implicit=$("$grainczm" run "$prm/run_progress_implicit.prm" 2>&1) || fail "the implicit run failed: $implicit"
+grep -qF "step 3 (2 nominal); last " <<< "$implicit" || fail "no 'step 3 (2 nominal)' in: $implicit"
+grep -qE "^step [3-9] of 2;" <<< "$implicit" && fail "a step past the nominal ones shown as 'of 2'"
 echo "progress shown as plain lines and as a terminal line"
