@@ -73,6 +73,28 @@ if [ "${1:-}" = cross-check ]; then
   exit 0
 fi
 
+# The two solvers on the seed's full-size UCS (issue 22), one after the
+# other on 2 processes (about 15 and 26 minutes):
+#   bash scripts/benchmark.sh cross-check-full-size
+# prints both peaks, how far apart they are, and each run's wall time.
+if [ "${1:-}" = cross-check-full-size ]; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  peak_at() {
+    awk -F, 'NR > 1 && $3 > p { p = $3; d = $2 } END { printf "%.6g %.4g", p / 1e6, d * 1e6 }' "$1"
+  }
+  start=$(date +%s)
+  mpirun -np 2 ./build/grainczm run prm/benchmarks/explicit_ucs_full_size_peak.prm > /dev/null
+  te=$(( $(date +%s) - start ))
+  start=$(date +%s)
+  mpirun -np 2 ./build/grainczm run prm/benchmarks/implicit_ucs_full_size.prm > /dev/null
+  ti=$(( $(date +%s) - start ))
+  read -r pe de <<< "$(peak_at output/benchmarks/explicit_ucs_full_size_peak/statistics.csv)"
+  read -r pi di <<< "$(peak_at output/benchmarks/implicit_ucs_full_size/statistics.csv)"
+  echo "full-size UCS (axial stress): explicit peak $pe MPa at $de um ($te s), implicit $pi MPa at $di um ($ti s):" \
+    "$(awk -v e="$pe" -v i="$pi" 'BEGIN { printf "%+.2f %%", 100 * (i / e - 1) }')"
+  exit 0
+fi
+
 ./build/benchmark_law prm/benchmarks/law.prm
 
 echo
