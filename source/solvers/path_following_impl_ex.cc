@@ -132,6 +132,13 @@ namespace grainczm
         {
           point_integration.set_dashpot_factor(relaxation_factor);
           trial = u;
+          // Newton's predictor at a held platen: the last relaxation
+          // step's motion, scaled to this step's pseudo-time as its damage
+          // is (the creep of a crack run goes on much as it went).
+          if (increment == 0. && last_load_increment == 0. &&
+              last_relaxation > 0)
+            trial.add(std::min(2., last_relaxation / relaxation_factor),
+                      last_increment);
           // A relaxation step's pseudo-time is in inverse proportion to
           // its dashpots' stiffness: the damage is extrapolated by the
           // ratio of the last step's factor to this one's (not at all
