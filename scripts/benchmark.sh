@@ -74,7 +74,7 @@ if [ "${1:-}" = cross-check ]; then
 fi
 
 # The two solvers on the seed's full-size UCS (issue 22), one after the
-# other on 2 processes (about 15 and 26 minutes):
+# other on 2 processes (about 15 and 16 minutes):
 #   bash scripts/benchmark.sh cross-check-full-size
 # prints both peaks, how far apart they are, and each run's wall time.
 if [ "${1:-}" = cross-check-full-size ]; then
