@@ -36,26 +36,29 @@ if [ "${1:-}" = full-size ]; then
   exit 0
 fi
 
+# The cross-check modes' helpers: a run's peak and its platen travel, a
+# command's wall time in s, and the two solvers' peaks side by side.
+peak_at() {
+  awk -F, 'NR > 1 && $3 > p { p = $3; d = $2 } END { printf "%.6g %.4g", p / 1e6, d * 1e6 }' "$1"
+}
+timed() {
+  local start
+  start=$(date +%s)
+  "$@" > /dev/null
+  echo $(( $(date +%s) - start ))
+}
+compare() {
+  read -r pe de <<< "$(peak_at "$2")"
+  read -r pi di <<< "$(peak_at "$4")"
+  echo "$1: explicit peak $pe MPa at $de um ($3 s), implicit $pi MPa at $di um ($5 s):" \
+    "$(awk -v e="$pe" -v i="$pi" 'BEGIN { printf "%+.2f %%", 100 * (i / e - 1) }')"
+}
+
 # The implicit solver against the explicit one on the factor-2 UCS and the
 # full-size disc (issue 22), one process each, side by side:
 #   bash scripts/benchmark.sh cross-check
 # prints both peaks, how far apart they are, and each run's wall time.
 if [ "${1:-}" = cross-check ]; then
-  peak_at() {
-    awk -F, 'NR > 1 && $3 > p { p = $3; d = $2 } END { printf "%.6g %.4g", p / 1e6, d * 1e6 }' "$1"
-  }
-  timed() {
-    local start
-    start=$(date +%s)
-    "$@" > /dev/null
-    echo $(( $(date +%s) - start ))
-  }
-  compare() {
-    read -r pe de <<< "$(peak_at "$2")"
-    read -r pi di <<< "$(peak_at "$4")"
-    echo "$1: explicit peak $pe MPa at $de um ($3 s), implicit $pi MPa at $di um ($5 s):" \
-      "$(awk -v e="$pe" -v i="$pi" 'BEGIN { printf "%+.2f %%", 100 * (i / e - 1) }')"
-  }
   echo "factor-2 UCS on triangles, side by side on one process each"
   timed ./build/grainczm run prm/studies/ucs_factor_2_triangles_peak.prm > /tmp/grainczm_explicit_s &
   timed ./build/grainczm run prm/benchmarks/implicit_ucs_factor_2_triangles.prm > /tmp/grainczm_implicit_s
@@ -79,19 +82,10 @@ fi
 # prints both peaks, how far apart they are, and each run's wall time.
 if [ "${1:-}" = cross-check-full-size ]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-  peak_at() {
-    awk -F, 'NR > 1 && $3 > p { p = $3; d = $2 } END { printf "%.6g %.4g", p / 1e6, d * 1e6 }' "$1"
-  }
-  start=$(date +%s)
-  mpirun -np 2 ./build/grainczm run prm/benchmarks/explicit_ucs_full_size_peak.prm > /dev/null
-  te=$(( $(date +%s) - start ))
-  start=$(date +%s)
-  mpirun -np 2 ./build/grainczm run prm/benchmarks/implicit_ucs_full_size.prm > /dev/null
-  ti=$(( $(date +%s) - start ))
-  read -r pe de <<< "$(peak_at output/benchmarks/explicit_ucs_full_size_peak/statistics.csv)"
-  read -r pi di <<< "$(peak_at output/benchmarks/implicit_ucs_full_size/statistics.csv)"
-  echo "full-size UCS (axial stress): explicit peak $pe MPa at $de um ($te s), implicit $pi MPa at $di um ($ti s):" \
-    "$(awk -v e="$pe" -v i="$pi" 'BEGIN { printf "%+.2f %%", 100 * (i / e - 1) }')"
+  te=$(timed mpirun -np 2 ./build/grainczm run prm/benchmarks/explicit_ucs_full_size_peak.prm)
+  ti=$(timed mpirun -np 2 ./build/grainczm run prm/benchmarks/implicit_ucs_full_size.prm)
+  compare "full-size UCS (axial stress)" output/benchmarks/explicit_ucs_full_size_peak/statistics.csv \
+    "$te" output/benchmarks/implicit_ucs_full_size/statistics.csv "$ti"
   exit 0
 fi
 
