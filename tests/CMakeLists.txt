@@ -345,6 +345,28 @@ add_test(NAME cli.resume_lateral_control
 set_tests_properties(cli.resume_lateral_control PROPERTIES
   FIXTURES_REQUIRED ucs_lateral_control
   PASS_REGULAR_EXPRESSION "resumed lateral run identical to the straight one")
+# The implicit solver under lateral strain control: lateral steps on
+# their prescribed increments, the platen going back, to 50 % post-peak;
+# and such a run stopped inside a relaxation at a held lateral strain and
+# resumed.
+add_test(NAME cli.ucs_implicit_lateral_control
+  COMMAND grainczm run ${CMAKE_SOURCE_DIR}/tests/cli/run_ucs_implicit_lateral.prm
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.ucs_implicit_lateral_control PROPERTIES
+  FIXTURES_SETUP ucs_implicit_lateral_control PASS_REGULAR_EXPRESSION "Stopped post-peak")
+add_test(NAME cli.ucs_implicit_lateral_control_on_target
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_implicit_lateral.sh
+          output/test_ucs_implicit_lateral
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.ucs_implicit_lateral_control_on_target PROPERTIES
+  FIXTURES_REQUIRED ucs_implicit_lateral_control)
+add_test(NAME cli.resume_implicit_lateral
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_resume_implicit.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli resume_implicit_lateral 60 120
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.resume_implicit_lateral PROPERTIES
+  PASS_REGULAR_EXPRESSION "resumed implicit run identical to the straight one: 121 lines"
+  RESOURCE_LOCK output/test_resume_implicit_lateral)
 # A suite of some tests only runs them and marks what it cannot measure.
 add_test(NAME cli.suite_full_triangles
   COMMAND bash -c "'$<TARGET_FILE:grainczm>' suite '${CMAKE_SOURCE_DIR}/tests/cli/suite_full_triangles.prm' > /dev/null && grep -E '^ +set Element type += triangle' output/test_suite_full_triangles/brazilian/parameters.prm"

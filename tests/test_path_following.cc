@@ -496,6 +496,47 @@ TEST(PathFollowing, PlatenLoadIsTheDerivativeOfTheResidual)
     }
 }
 
+TEST(PathFollowing, LateralStrainStepsEndWhereTheElasticPatchHasThatStrain)
+{
+  // Frictionless platens and stiff interfaces: the specimen is a plane
+  // strain patch, epsilon_l = nu' epsilon_a with nu' = nu / (1 - nu). Under
+  // lateral control with a pace of 1, each step prescribes a nominal platen
+  // step's axial strain as lateral strain, so after three steps the platen
+  // must have shortened the specimen by three times that over nu', at E'
+  // times that strain (the interfaces' compliance within 1 %).
+  Specimen                         specimen(3, 4, 1e-3, rock(2.3e5 * 100));
+  Solvers::PathFollowingParameters parameters;
+  parameters.damage_integration =
+    Solvers::PathFollowingParameters::DamageIntegration::impl_ex;
+  parameters.step_control =
+    Solvers::PathFollowingParameters::StepControl::lateral_strain;
+  const double              increment = 4e-7;
+  Solvers::PathFollowing<2> solver(
+    *specimen.model, newton_parameters(1e-10, 25), parameters, increment, 4);
+  solver.hold_lateral_strain(1.);
+  ASSERT_TRUE(solver.holds_lateral_strain());
+  for (unsigned int step = 0; step < 3; ++step)
+    {
+      const auto result = solver.advance(specimen.u);
+      ASSERT_TRUE(result.converged) << result.notes;
+      EXPECT_EQ(result.constraint, Constraint::lateral_strain);
+    }
+  const double height   = specimen.model->height();
+  const double lateral  = specimen.model->lateral_strain(specimen.u),
+               expected = 3 * increment / height, nu_plane = nu / (1 - nu);
+  const double axial = solver.load_factor() / height;
+  const double stress =
+    specimen.model->top_reaction() / specimen.model->width();
+  std::cout << "lateral steps: lateral strain " << lateral << " (prescribed "
+            << expected << "), axial strain " << axial
+            << " (nu' = 1/3: " << expected / nu_plane
+            << "), stress / (E' axial) - 1 = " << stress / (E_plane * axial) - 1
+            << std::endl;
+  EXPECT_NEAR(lateral, expected, 1e-6 * expected);
+  EXPECT_NEAR(axial, expected / nu_plane, 0.01 * expected / nu_plane);
+  EXPECT_NEAR(stress, E_plane * axial, 0.01 * E_plane * axial);
+}
+
 TEST(PathFollowing, BadParametersAreNamed)
 {
   const auto parse = [](const std::string &text) {
@@ -533,6 +574,11 @@ TEST(PathFollowing, BadParametersAreNamed)
   EXPECT_NE(message("subsection Path following\n set Constraint = "
                     "automatic\n set Damage integration = impl-ex\nend\n")
               .find("Damage integration = impl-ex needs Constraint"),
+            std::string::npos);
+  // Lateral steps are IMPL-EX's.
+  EXPECT_NE(message("subsection Path following\n set Step control = "
+                    "lateral strain\nend\n")
+              .find("Step control = lateral strain needs Damage integration"),
             std::string::npos);
   // IMPL-EX entries, each refused with its name in the message.
   const auto impl_ex_message_names = [&](const std::string &entries,

@@ -24,7 +24,7 @@ namespace grainczm
       /// changes its layout, so that an older checkpoint is refused by name
       /// rather than read wrong.
       const std::string magic_start = "grainczm checkpoint, format ";
-      const std::string magic       = magic_start + "5";
+      const std::string magic       = magic_start + "6";
       /// Second line: what else the binary layout depends on (the boost
       /// archive's version; the build's word sizes).
       const std::string build_line =

@@ -73,20 +73,28 @@ namespace grainczm
         bool
         reached_end(const unsigned int) const override
         {
+          // Under lateral control the platen may go back: the run also ends
+          // once the lateral strain reaches the final axial strain.
+          const double final_strain =
+            std::abs(loading.final_displacement) / model.height();
           return std::abs(solver.load_factor()) >=
-                 std::abs(loading.final_displacement) * (1 - 1e-12);
+                   std::abs(loading.final_displacement) * (1 - 1e-12) ||
+                 (solver.holds_lateral_strain() &&
+                  model.lateral_strain(u) >= final_strain * (1 - 1e-12));
         }
 
         StepOutcome
         advance() override
         {
           const double displacement = solver.load_factor();
-          // The last step ends on the final displacement.
-          solver.set_displacement_increment(
-            std::abs(displacement + increment) >
-                std::abs(loading.final_displacement) ?
-              loading.final_displacement - displacement :
-              increment);
+          // The last step ends on the final displacement (a lateral step's
+          // nominal increment was fixed at the switch).
+          if (!solver.holds_lateral_strain())
+            solver.set_displacement_increment(
+              std::abs(displacement + increment) >
+                  std::abs(loading.final_displacement) ?
+                loading.final_displacement - displacement :
+                increment);
           const PathStep result = solver.advance(u, &timers);
           StepOutcome    outcome;
           outcome.notes     = result.notes;
@@ -124,7 +132,10 @@ namespace grainczm
           if (parameters.damage_integration == DamageIntegration::impl_ex)
             {
               details << "  [impl-ex step " << result.path_increment
-                      << " m, error " << result.step_error << "]";
+                      << (result.constraint == Constraint::lateral_strain ?
+                            " of lateral strain" :
+                            " m")
+                      << ", error " << result.step_error << "]";
               if (result.relaxation_factor > 0)
                 details << "  [relaxation: dashpots "
                         << result.relaxation_factor

@@ -112,6 +112,20 @@ namespace grainczm
         "of the step, controlled through Target step error. Needs "
         "Constraint = displacement; it crosses a snap-back as a drop of "
         "the force at a nearly fixed platen.");
+      prm.declare_entry(
+        "Step control",
+        "platen",
+        Patterns::Selection("platen|lateral strain"),
+        "impl-ex: what a step prescribes. platen: the platen's motion. "
+        "lateral strain (a specimen with sides: UCS, biaxial): the "
+        "platen's, until a step widens the specimen 1.25 times as fast "
+        "against its shortening as the first step did, or cracks run at "
+        "the shortest platen step; from then on the mean lateral strain, "
+        "by the first step's ratio times a nominal platen step's axial "
+        "strain per step (error-controlled), the platen free to go back: "
+        "a brittle specimen's class II post-peak in equilibrium, as a "
+        "laboratory follows it by the circumferential strain "
+        "(doc/path_following.md).");
       prm.declare_entry("Target step error",
                         "0.05",
                         Patterns::Double(0),
@@ -203,6 +217,9 @@ namespace grainczm
       damage_integration    = prm.get("Damage integration") == "impl-ex" ?
                                 DamageIntegration::impl_ex :
                                 DamageIntegration::implicit;
+      step_control          = prm.get("Step control") == "lateral strain" ?
+                                StepControl::lateral_strain :
+                                StepControl::platen;
       target_step_error     = prm.get_double("Target step error");
       minimum_step_fraction = prm.get_double("Minimum step fraction");
       relaxation_factor     = prm.get_double("Relaxation factor");
@@ -232,6 +249,12 @@ namespace grainczm
             throw InputError("Path following/Viscous loading imbalance must "
                              "lie in [0, 1) (0: no bound).");
         }
+      if (step_control == StepControl::lateral_strain &&
+          damage_integration != DamageIntegration::impl_ex)
+        throw InputError(
+          "Path following/Step control = lateral strain needs Damage "
+          "integration = impl-ex (the implicit law's steps are controlled "
+          "by Constraint).");
       if (!(constraint_tolerance > 0 && constraint_tolerance < 1))
         throw InputError(
           "Path following/Constraint tolerance must lie in (0, 1).");
@@ -267,6 +290,8 @@ namespace grainczm
             return "automatic";
           case C::jump:
             return "jump";
+          case C::lateral_strain:
+            return "lateral strain";
         }
       return "unknown";
     }
@@ -301,6 +326,18 @@ namespace grainczm
       if (parameters.constraint == Constraint::jump)
         jump_functional = model.jump_functional(parameters.controlled_curve,
                                                 parameters.controlled_opening);
+      if (parameters.step_control ==
+            PathFollowingParameters::StepControl::lateral_strain &&
+          !model.lateral_strain_form().empty())
+        {
+          lateral_control    = true;
+          lateral_functional = model.create_vector();
+          const auto &owned  = lateral_functional.locally_owned_elements();
+          for (const auto &[dof, weight] : model.lateral_strain_form())
+            if (owned.is_element(dof))
+              lateral_functional[dof] = weight;
+          lateral_functional.compress(dealii::VectorOperation::insert);
+        }
     }
 
     template <int dim>
@@ -412,22 +449,30 @@ namespace grainczm
                                        const Constraint         constraint,
                                        const double             target,
                                        PathStep                &step,
-                                       dealii::TimerOutput     *timer)
+                                       dealii::TimerOutput     *timer,
+                                       const double             load_predictor)
     {
       const auto timed = [timer](const char *section) {
         return timer ?
                  std::make_unique<dealii::TimerOutput::Scope>(*timer, section) :
                  nullptr;
       };
-      const bool        dissipation = constraint == Constraint::dissipation;
-      const bool        jump        = constraint == Constraint::jump;
+      const bool dissipation = constraint == Constraint::dissipation;
+      const bool lateral     = constraint == Constraint::lateral_strain;
+      // The jump and the lateral strain are linear functionals of u.
+      const bool               jump = constraint == Constraint::jump || lateral;
+      const Model::VectorType &functional =
+        lateral ? lateral_functional : jump_functional;
       Model::VectorType x_r = model.create_vector(), x_f = x_r, increment = x_r,
                         start = x_r;
-      double load             = lambda;
+      double load             = lambda + load_predictor;
       step.path_increment     = target;
-      const double phi_tolerance =
-        parameters.constraint_tolerance *
-        (dissipation || jump ? target : target * target);
+      // (A lateral step may hold the strain, target 0: its tolerance is
+      // that of a nominal step.)
+      const double phi_tolerance = parameters.constraint_tolerance *
+                                   (lateral             ? lateral_nominal :
+                                    dissipation || jump ? target :
+                                                          target * target);
       // Assembles at (trial, load); returns the relative residual and the
       // constraint phi, and leaves the increment from u in `increment`.
       const auto evaluate = [&](const bool with_tangent) {
@@ -444,7 +489,7 @@ namespace grainczm
         return std::make_pair(
           model.right_hand_side().l2_norm() / model.force_scale(),
           dissipation ? model.trial_energy_release() - target :
-          jump        ? jump_functional * trial - jump_functional * u - target :
+          jump        ? functional * trial - functional * u - target :
                         increment.norm_sqr() - target * target);
       };
       // (|r| / scale)^2 + (phi / its tolerance)^2, scaled alike.
@@ -480,11 +525,11 @@ namespace grainczm
             {
               // phi + c.(x_r + d_load (x_f + g)) = 0, g = du/dlambda on the
               // prescribed DoFs (a controlled curve may touch them).
-              const double c_f = jump_functional * x_f +
-                                 jump_functional * model.load_direction();
+              const double c_f =
+                functional * x_f + functional * model.load_direction();
               if (!(std::abs(c_f) > 0))
                 return false; // the load does not move the controlled jump
-              d_load = -(phi + jump_functional * x_r) / c_f;
+              d_load = -(phi + functional * x_r) / c_f;
             }
           else if (dissipation)
             {
@@ -562,7 +607,7 @@ namespace grainczm
           const double factor =
             largest > 0 ? parameters.target_step_error / largest : 2.;
           step_fraction =
-            std::clamp(std::abs(step.path_increment / displacement_increment) *
+            std::clamp(std::abs(step.path_increment / nominal_increment()) *
                          std::min(2., factor),
                        parameters.minimum_step_fraction,
                        1.);

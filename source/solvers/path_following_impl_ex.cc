@@ -1,3 +1,4 @@
+#include <grainczm/base/exceptions.h>
 #include <grainczm/solvers/path_following.h>
 
 #include <algorithm>
@@ -10,6 +11,140 @@ namespace grainczm
 {
   namespace Solvers
   {
+    namespace
+    {
+      /// Step control = lateral strain: the steps hold the lateral strain
+      /// once one widens the specimen this many times as fast against its
+      /// shortening as the first one did (the cracks' dilation has begun;
+      /// the explicit stages' rule).
+      constexpr double dilation_onset = 1.25;
+    } // namespace
+
+    template <int dim>
+    double
+    PathFollowing<dim>::nominal_increment() const
+    {
+      return holds_lateral ? lateral_nominal : displacement_increment;
+    }
+
+    template <int dim>
+    bool
+    PathFollowing<dim>::holds_lateral_strain() const
+    {
+      return holds_lateral;
+    }
+
+    template <int dim>
+    void
+    PathFollowing<dim>::hold_lateral_strain(std::ostringstream &notes,
+                                            const std::string  &why)
+    {
+      holds_lateral = true;
+      // A nominal step widens the specimen as far as a nominal platen step
+      // widened it while elastic.
+      lateral_nominal =
+        lateral_pace * std::abs(displacement_increment) / model.height();
+      notes << "IMPL-EX: " << why
+            << "; from now on the steps prescribe the lateral strain, "
+            << lateral_nominal
+            << " a nominal step (the first step's lateral over axial strain, "
+            << lateral_pace << ", times a nominal platen step's)\n";
+    }
+
+    template <int dim>
+    void
+    PathFollowing<dim>::hold_lateral_strain(const double pace)
+    {
+      if (!lateral_control)
+        throw InputError("Path following/Step control = lateral strain is "
+                         "not in force, or the specimen has no sides.");
+      lateral_pace = pace;
+      std::ostringstream notes;
+      hold_lateral_strain(notes, "switched by the caller");
+    }
+
+    template <int dim>
+    void
+    PathFollowing<dim>::watch_dilation(const PathStep     &step,
+                                       std::ostringstream &notes)
+    {
+      if (!lateral_control || holds_lateral || step.relaxation_factor > 0 ||
+          step.load_increment == 0.)
+        return;
+      const double axial   = std::abs(step.load_increment) / model.height(),
+                   lateral = lateral_functional * last_increment;
+      const double pace    = lateral / axial;
+      if (!(lateral_pace > 0))
+        {
+          if (pace > 0)
+            lateral_pace = pace;
+          return;
+        }
+      if (pace >= dilation_onset * lateral_pace)
+        hold_lateral_strain(notes,
+                            "the step widened the specimen " +
+                              std::to_string(pace / lateral_pace) +
+                              " times as fast as the first");
+    }
+
+    template <int dim>
+    std::string
+    PathFollowing<dim>::solve_lateral(const Model::VectorType &u,
+                                      Model::VectorType       &trial,
+                                      const double             increment,
+                                      PathStep                &step,
+                                      dealii::TimerOutput     *timer,
+                                      const double extrapolation_ratio,
+                                      const double predictor_scale)
+    {
+      const double last = lateral_functional * last_increment;
+      // The damage and the predictor as for a platen step, scaled by the
+      // lateral increments (not the platen's, which may go back).
+      const double ratio =
+        last != 0. ? std::min(2., std::abs(increment / last)) : 0.;
+      const double scale = predictor_scale >= 0  ? predictor_scale :
+                           last_relaxation == 0. ? ratio :
+                                                   0.;
+      trial.add(scale, last_increment);
+      point_integration.hold_damage(extrapolation_ratio >= 0 ?
+                                      extrapolation_ratio :
+                                    last_relaxation == 0. ? ratio :
+                                                            0.);
+      step.step_error = 0.;
+      if (!solve_bordered(u,
+                          trial,
+                          Constraint::lateral_strain,
+                          increment,
+                          step,
+                          timer,
+                          scale * last_load_increment))
+        return "Newton fails under lateral strain control";
+      step.step_error = model.update_damage_implicitly();
+      return "";
+    }
+
+    template <int dim>
+    std::string
+    PathFollowing<dim>::solve_impl_ex(const Model::VectorType &u,
+                                      Model::VectorType       &trial,
+                                      const double             increment,
+                                      PathStep                &step,
+                                      dealii::TimerOutput     *timer,
+                                      const double extrapolation_ratio)
+    {
+      if (!holds_lateral)
+        return solve_displacement(
+          trial, increment, step, timer, extrapolation_ratio);
+      // Newton's predictor at a held lateral strain in a relaxation: the
+      // last relaxation step's motion, scaled as its damage is.
+      const double predictor =
+        increment == 0. && last_relaxation > 0 && extrapolation_ratio >= 0 ?
+          extrapolation_ratio :
+          -1.;
+      return solve_lateral(
+        u, trial, increment, step, timer, extrapolation_ratio, predictor);
+    }
+
     template <int dim>
     PathStep
     PathFollowing<dim>::advance_impl_ex(Model::VectorType   &u,
@@ -21,14 +156,14 @@ namespace grainczm
       PathStep          step;
       Model::VectorType trial = model.create_vector();
       const double      shortest =
-        parameters.minimum_step_fraction * std::abs(displacement_increment);
+        parameters.minimum_step_fraction * std::abs(nominal_increment());
       const bool can_relax = parameters.relaxation_factor > 0;
-      double     increment = displacement_increment * step_fraction;
+      double     increment = nominal_increment() * step_fraction;
       for (unsigned int cut = 0; cut <= max_cut_backs; ++cut)
         {
           trial = u;
           const std::string failure =
-            solve_displacement(trial, increment, step, timer);
+            solve_impl_ex(u, trial, increment, step, timer);
           const bool at_shortest =
             std::abs(increment) <= shortest * (1 + 1e-12);
           const bool too_far =
@@ -39,11 +174,31 @@ namespace grainczm
           // of that length.
           if (failure.empty() && (!too_far || (at_shortest && !can_relax)))
             {
-              step.constraint = Constraint::displacement;
+              step.constraint = holds_lateral ? Constraint::lateral_strain :
+                                                Constraint::displacement;
               accept(u, trial, step);
               viscous_loading.platen_step_accepted();
+              watch_dilation(step, notes);
               step.notes = notes.str();
               return step;
+            }
+          // Under lateral control, cracks that run at the shortest platen
+          // step switch to it (the platen may then go back) before any
+          // relaxation.
+          if (lateral_control && !holds_lateral && lateral_pace > 0 &&
+              (!failure.empty() || at_shortest))
+            {
+              hold_lateral_strain(notes,
+                                  failure.empty() ?
+                                    "the shortest platen step errs by " +
+                                      std::to_string(step.step_error) :
+                                    failure + " at a " +
+                                      std::to_string(std::abs(increment)) +
+                                      " m platen step");
+              step_fraction = parameters.minimum_step_fraction;
+              increment     = nominal_increment() * step_fraction;
+              --cut;
+              continue;
             }
           if (can_relax && (!failure.empty() || at_shortest))
             {
@@ -116,14 +271,14 @@ namespace grainczm
       // on while they hold the sliding boundaries reloads the specimen
       // almost elastically (doc/path_following.md).
       const double shortest =
-        parameters.minimum_step_fraction * std::abs(displacement_increment);
+        parameters.minimum_step_fraction * std::abs(nominal_increment());
       const bool   load   = viscous_loading.loading(last_imbalance);
       const double target = parameters.target_step_error;
       double       increment =
-        std::copysign(load  ? step_fraction * std::abs(displacement_increment) :
+        std::copysign(load  ? step_fraction * std::abs(nominal_increment()) :
                       first ? shortest :
                               0.,
-                      displacement_increment);
+                      nominal_increment());
       // Beyond these the dashpots hold the interfaces rigid, or no longer
       // act.
       const double stiffest = 1e6 * parameters.relaxation_factor,
@@ -135,7 +290,7 @@ namespace grainczm
           // Newton's predictor at a held platen: the last relaxation
           // step's motion, scaled to this step's pseudo-time as its damage
           // is (the creep of a crack run goes on much as it went).
-          if (increment == 0. && last_load_increment == 0. &&
+          if (!holds_lateral && increment == 0. && last_load_increment == 0. &&
               last_relaxation > 0)
             trial.add(std::min(2., last_relaxation / relaxation_factor),
                       last_increment);
@@ -144,14 +299,14 @@ namespace grainczm
           // ratio of the last step's factor to this one's (not at all
           // after a platen step, whose time is another).
           const std::string failure =
-            solve_displacement(trial,
-                               increment,
-                               step,
-                               timer,
-                               !(last_relaxation > 0) ?
-                                 0. :
-                                 std::min(2.,
-                                          last_relaxation / relaxation_factor));
+            solve_impl_ex(u,
+                          trial,
+                          increment,
+                          step,
+                          timer,
+                          !(last_relaxation > 0) ?
+                            0. :
+                            std::min(2., last_relaxation / relaxation_factor));
           const bool too_far = failure.empty() && step.step_error > 2 * target;
           // A loading step after which the dashpots carry more than twice
           // the bound: shorter, with the same dashpots.
@@ -191,7 +346,8 @@ namespace grainczm
                 << growth << " times stiffer\n";
           relaxation_factor = std::min(stiffest, relaxation_factor * growth);
         }
-      step.constraint             = Constraint::displacement;
+      step.constraint =
+        holds_lateral ? Constraint::lateral_strain : Constraint::displacement;
       step.relaxation_factor      = relaxation_factor;
       step.imbalance              = model.relaxation_imbalance();
       step.relaxation_dissipation = model.trial_relaxation_dissipation();
@@ -212,7 +368,8 @@ namespace grainczm
       if (!in_spell && step.imbalance < parameters.relaxation_tolerance)
         {
           notes << "relaxation ends: the dashpots carry " << step.imbalance
-                << " of the reactions; platen steps again\n";
+                << " of the reactions; "
+                << (holds_lateral ? "lateral" : "platen") << " steps again\n";
           relaxation_factor = 0.;
           point_integration.set_dashpot_factor(0.);
           step_fraction = parameters.minimum_step_fraction;
@@ -221,6 +378,32 @@ namespace grainczm
       return step;
     }
 
+    template double
+    PathFollowing<2>::nominal_increment() const;
+    template bool
+    PathFollowing<2>::holds_lateral_strain() const;
+    template void
+    PathFollowing<2>::hold_lateral_strain(std::ostringstream &,
+                                          const std::string &);
+    template void
+    PathFollowing<2>::hold_lateral_strain(const double);
+    template void
+    PathFollowing<2>::watch_dilation(const PathStep &, std::ostringstream &);
+    template std::string
+    PathFollowing<2>::solve_lateral(const Model::VectorType &,
+                                    Model::VectorType &,
+                                    const double,
+                                    PathStep &,
+                                    dealii::TimerOutput *,
+                                    const double,
+                                    const double);
+    template std::string
+    PathFollowing<2>::solve_impl_ex(const Model::VectorType &,
+                                    Model::VectorType &,
+                                    const double,
+                                    PathStep &,
+                                    dealii::TimerOutput *,
+                                    const double);
     template PathStep
     PathFollowing<2>::advance_impl_ex(Model::VectorType &,
                                       dealii::TimerOutput *);

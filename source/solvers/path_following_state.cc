@@ -53,6 +53,9 @@ namespace grainczm
       archive &n_accepted;
       archive &relaxation_work;
       archive &jump_target;
+      archive &lateral_pace;
+      archive &holds_lateral;
+      archive &lateral_nominal;
       archive &point_integration;
     }
 

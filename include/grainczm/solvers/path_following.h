@@ -30,8 +30,22 @@ namespace grainczm
         dissipation,  ///< energy dissipated per step prescribed
         crisfield,    ///< |Delta a| prescribed (cylindrical arc length)
         automatic,    ///< displacement, dissipation once cracking starts
-        jump          ///< the opening or sliding across a named curve
+        jump,         ///< the opening or sliding across a named curve
+        /// The mean lateral strain (not a parameter value: IMPL-EX's steps
+        /// under Step control = lateral strain once the specimen dilates).
+        lateral_strain
       } constraint = Constraint::displacement;
+      /// IMPL-EX: what a step prescribes. platen: the platen's motion;
+      /// lateral strain: the platen's, until a step widens the specimen
+      /// dilation_onset times as fast as the first one did or cracks run at
+      /// the shortest platen step, then the specimen's mean lateral strain,
+      /// the platen free to go back (a class II post-peak; as
+      /// Explicit/Stage control).
+      enum class StepControl
+      {
+        platen,
+        lateral_strain
+      } step_control = StepControl::platen;
       /// Jump control: the named curve, opening (else sliding), and the
       /// increment of its mean jump per step [m] (the largest; it shrinks
       /// where Newton needs more iterations, down to a thousandth).
@@ -187,6 +201,16 @@ namespace grainczm
       /// What the dashpots of the relaxation steps dissipated so far [J/m].
       double
       relaxation_dissipation() const;
+      /// Whether the steps now prescribe the lateral strain (Step control
+      /// = lateral strain, after the switch).
+      bool
+      holds_lateral_strain() const;
+      /// Step control = lateral strain: switches to lateral steps now, a
+      /// nominal step prescribing @p pace times a nominal platen step's
+      /// axial strain (a run switches by itself once the specimen dilates;
+      /// this is for a test of the constraint on an elastic specimen).
+      void
+      hold_lateral_strain(const double pace);
 
       /**
        * The solver's state for a checkpoint (with the model's,
@@ -233,6 +257,41 @@ namespace grainczm
                          dealii::TimerOutput *timer,
                          const double         extrapolation_ratio = -1.);
 
+      /// IMPL-EX under lateral control: bordered Newton with the damage held
+      /// (extrapolated by @p extrapolation_ratio; negative: by the ratio of
+      /// this lateral increment to the last one) to the lateral strain of
+      /// u plus @p increment, starting from @p predictor_scale times the
+      /// last increment (negative: the ratio of the increments); why it
+      /// failed, or empty.
+      std::string
+      solve_lateral(const Model::VectorType &u,
+                    Model::VectorType       &trial,
+                    const double             increment,
+                    PathStep                &step,
+                    dealii::TimerOutput     *timer,
+                    const double             extrapolation_ratio = -1.,
+                    const double             predictor_scale     = -1.);
+      /// solve_displacement() or solve_lateral(), by the control in force;
+      /// @p increment of the platen or of the lateral strain.
+      std::string
+      solve_impl_ex(const Model::VectorType &u,
+                    Model::VectorType       &trial,
+                    const double             increment,
+                    PathStep                &step,
+                    dealii::TimerOutput     *timer,
+                    const double             extrapolation_ratio = -1.);
+      /// IMPL-EX: the nominal increment of a step under the control in
+      /// force, the platen's [m] or the lateral strain's [-].
+      double
+      nominal_increment() const;
+      /// Step control = lateral strain: after an accepted platen step,
+      /// whether the specimen now dilates (see StepControl); switches.
+      void
+      watch_dilation(const PathStep &step, std::ostringstream &notes);
+      /// Switches to lateral control with the pace measured so far.
+      void
+      hold_lateral_strain(std::ostringstream &notes, const std::string &why);
+
       /// One step under IMPL-EX: a platen step whose length the step error
       /// controls, or, where none finds an equilibrium within the error, a
       /// relaxation step.
@@ -268,15 +327,17 @@ namespace grainczm
             dealii::TimerOutput *timer,
             const bool           first);
 
-      /// Bordered Newton under the dissipation, jump or Crisfield
-      /// constraint.
+      /// Bordered Newton under the dissipation, jump, lateral strain or
+      /// Crisfield constraint, from @p trial and the committed load plus
+      /// @p load_predictor.
       bool
       solve_bordered(const Model::VectorType &u,
                      Model::VectorType       &trial,
                      const Constraint         constraint,
                      const double             target,
                      PathStep                &step,
-                     dealii::TimerOutput     *timer);
+                     dealii::TimerOutput     *timer,
+                     const double             load_predictor = 0.);
 
       /// Sets the first dissipation increment and its bounds.
       void
@@ -308,6 +369,17 @@ namespace grainczm
       /// increment of the next step [m].
       Model::VectorType jump_functional;
       double            jump_target = 0.;
+      /// Step control = lateral strain: the mean lateral strain as a linear
+      /// functional (empty without sides: a disc stays under platen
+      /// control), the first platen step's lateral over axial strain (the
+      /// pace), whether the steps hold it now, and the nominal lateral
+      /// increment of a step (the pace times a nominal platen step's axial
+      /// strain).
+      Model::VectorType lateral_functional;
+      bool              lateral_control = false;
+      double            lateral_pace    = 0.;
+      bool              holds_lateral   = false;
+      double            lateral_nominal = 0.;
       /// Last accepted increment of u and of lambda (the predictor).
       Model::VectorType last_increment;
       double            last_load_increment = 0.;
