@@ -403,6 +403,31 @@ TEST(Lab, FullResolutionTestsAreMeshedWithTrianglesUnlessTheSuiteFileSays)
   EXPECT_EQ(element_type(), "(the suite file's)");
 }
 
+// A disc's stages settle to a tenth of the suite file's tolerance (which
+// stage splits depends on how far the cracks before it settled,
+// doc/validation.md); the compression tests keep the suite file's.
+TEST(Lab, TheBrazilianTestSettlesToATenthOfTheTolerance)
+{
+  TestSpecification test;
+  test.name = "t";
+  SuiteParameters suite;
+  suite.final_axial_strain     = 0.01;
+  suite.final_brazilian_strain = 0.01;
+  suite.n_steps                = 50;
+  suite.unbalanced_tolerance   = 2e-5;
+  const auto tolerance         = [&](const TestSpecification::Kind kind) {
+    test.kind              = kind;
+    const std::string text = test_parameters(test, suite, "suite.prm", "out");
+    const std::string key  = "set Unbalanced force tolerance = ";
+    const auto        at   = text.find(key);
+    EXPECT_NE(at, std::string::npos);
+    return std::stod(text.substr(at + key.size()));
+  };
+  EXPECT_DOUBLE_EQ(tolerance(TestSpecification::Kind::brazilian), 2e-6);
+  EXPECT_DOUBLE_EQ(tolerance(TestSpecification::Kind::ucs), 2e-5);
+  EXPECT_DOUBLE_EQ(tolerance(TestSpecification::Kind::biaxial), 2e-5);
+}
+
 // The report says when a peak is the end of an explicit stage that stopped
 // at the cycle limit: the stress of such a stage can stand above the
 // quasi-static peak (doc/validation.md). The peak row of the synthetic curve

@@ -338,8 +338,9 @@ namespace grainczm
             << ": the peak is the end of a stage that did not reach "
                "equilibrium** (unbalanced force ratio "
             << number(r.peak_unbalanced_ratio, 2) << " against "
-            << number(suite.unbalanced_tolerance, 2) << ", platen forces "
-            << number(100 * r.peak_platen_difference, 2) << " % apart against "
+            << number(unbalanced_tolerance(r.test, suite), 2)
+            << ", platen forces " << number(100 * r.peak_platen_difference, 2)
+            << " % apart against "
             << number(100 * suite.platen_force_tolerance, 2)
             << " %). The stage stopped at Explicit/Maximum cycling time "
                "per stage (s) while cracks still ran, so the stress may stand "

@@ -214,6 +214,15 @@ namespace grainczm
       return tests;
     }
 
+    double
+    unbalanced_tolerance(const TestSpecification &test,
+                         const SuiteParameters   &suite)
+    {
+      return test.kind == TestSpecification::Kind::brazilian ?
+               0.1 * suite.unbalanced_tolerance :
+               suite.unbalanced_tolerance;
+    }
+
     std::string
     test_parameters(const TestSpecification &test,
                     const SuiteParameters   &suite,
@@ -247,10 +256,14 @@ namespace grainczm
         << "\nend\n\nsubsection Explicit\n  set Platen velocity (m/s) = "
         << (disc ? 0.01 : 0.02)
         << "\n"
-        // A disc splits within one stage: its peak is found to an eighth of
-        // a stage. (Compression tests soften over stages, and their crack
+        // A disc splits within one stage: its peak is found to a sixteenth
+        // of a stage, and its stages settle to a tenth of the tolerance,
+        // since which stage splits depends on how far the cracks before it
+        // settled. (Compression tests soften over stages, and their crack
         // bursts that reload would be hunted as peaks.)
-        << "  set Peak refinements      = " << (disc ? 3 : 0) << "\nend\n\n"
+        << "  set Peak refinements      = " << (disc ? 4 : 0) << "\n"
+        << "  set Unbalanced force tolerance = "
+        << unbalanced_tolerance(test, suite) << "\nend\n\n"
         << "subsection Path following\n"
         << (suite.impl_ex ? "  set Constraint         = displacement\n"
                             "  set Damage integration = impl-ex\n" :
@@ -403,7 +416,7 @@ namespace grainczm
           result.peak_platen_difference =
             std::abs(curve.platen_force_difference[peak.index]);
           result.peak_in_equilibrium =
-            result.peak_unbalanced_ratio < suite.unbalanced_tolerance &&
+            result.peak_unbalanced_ratio < unbalanced_tolerance(test, suite) &&
             (suite.platen_force_tolerance == 0 ||
              result.peak_platen_difference < suite.platen_force_tolerance);
         }

@@ -76,6 +76,14 @@ namespace grainczm
     std::vector<TestSpecification>
     test_programme(const SuiteParameters &suite, const unsigned int first_seed);
 
+    /// The explicit stages' unbalanced force tolerance of @p test: the
+    /// suite file's, and a tenth of it for the Brazilian test, whose
+    /// splitting stage depends on how far the cracks before it settled
+    /// (doc/lab.md).
+    double
+    unbalanced_tolerance(const TestSpecification &test,
+                         const SuiteParameters   &suite);
+
     /// The run.prm of one test: includes @p suite_file, sets specimen,
     /// confinement, solver, loading and output (doc/lab.md).
     std::string
