@@ -41,6 +41,9 @@ deal_ii_setup_target(grainczm)
 add_executable(benchmark_law ${CMAKE_SOURCE_DIR}/source/benchmarks/benchmark_law.cc)
 target_link_libraries(benchmark_law grainczm_lib)
 deal_ii_setup_target(benchmark_law)
+add_executable(benchmark_bandwidth ${CMAKE_SOURCE_DIR}/source/benchmarks/benchmark_bandwidth.cc)
+# Optimized whatever the build type: the loop must stream, not compute.
+target_compile_options(benchmark_bandwidth PRIVATE -O3)
 
 enable_testing()
 add_subdirectory(tests)
