@@ -19,11 +19,6 @@ namespace grainczm
   {
     namespace
     {
-      /// Under Explicit/Stage control = lateral strain, the stages hold the
-      /// lateral strain once one widens the specimen this many times as fast
-      /// against its shortening as the first (elastic) stage did: the
-      /// cracks' dilation has begun (doc/explicit.md).
-      constexpr double dilation_onset = 1.25;
       /// Under lateral control a stage that ends in equilibrium lets the
       /// next one be twice as long, up to max_lateral_stretch stages; one
       /// that does not settle takes the next back to one.
@@ -184,7 +179,8 @@ namespace grainczm
                              lateral_before;
               const double pace = axial > 0 ? lateral / axial : 0.;
               const bool   dilates =
-                lateral_pace > 0 && pace >= dilation_onset * lateral_pace;
+                lateral_pace > 0 &&
+                pace >= lateral_control_dilation_onset * lateral_pace;
               const bool fell = std::abs(stress()) < (1 - peak_drop) * peak;
               if (!(lateral_pace > 0) && pace > 0)
                 lateral_pace = pace;

@@ -1,5 +1,6 @@
 #include <grainczm/base/exceptions.h>
 #include <grainczm/solvers/path_following.h>
+#include <grainczm/solvers/stepper.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,20 +12,19 @@ namespace grainczm
 {
   namespace Solvers
   {
-    namespace
-    {
-      /// Step control = lateral strain: the steps hold the lateral strain
-      /// once one widens the specimen this many times as fast against its
-      /// shortening as the first one did (the cracks' dilation has begun;
-      /// the explicit stages' rule).
-      constexpr double dilation_onset = 1.25;
-    } // namespace
-
     template <int dim>
     double
     PathFollowing<dim>::nominal_increment() const
     {
       return holds_lateral ? lateral_nominal : displacement_increment;
+    }
+
+    template <int dim>
+    PathFollowingParameters::Constraint
+    PathFollowing<dim>::impl_ex_constraint() const
+    {
+      return holds_lateral ? Constraint::lateral_strain :
+                             Constraint::displacement;
     }
 
     template <int dim>
@@ -80,7 +80,7 @@ namespace grainczm
             lateral_pace = pace;
           return;
         }
-      if (pace >= dilation_onset * lateral_pace)
+      if (pace >= lateral_control_dilation_onset * lateral_pace)
         hold_lateral_strain(notes,
                             "the step widened the specimen " +
                               std::to_string(pace / lateral_pace) +
@@ -174,8 +174,7 @@ namespace grainczm
           // of that length.
           if (failure.empty() && (!too_far || (at_shortest && !can_relax)))
             {
-              step.constraint = holds_lateral ? Constraint::lateral_strain :
-                                                Constraint::displacement;
+              step.constraint = impl_ex_constraint();
               accept(u, trial, step);
               viscous_loading.platen_step_accepted();
               watch_dilation(step, notes);
@@ -195,10 +194,10 @@ namespace grainczm
                                     failure + " at a " +
                                       std::to_string(std::abs(increment)) +
                                       " m platen step");
-              step_fraction = parameters.minimum_step_fraction;
-              increment     = nominal_increment() * step_fraction;
-              --cut;
-              continue;
+              step_fraction         = parameters.minimum_step_fraction;
+              PathStep lateral_step = advance_impl_ex(u, timer);
+              lateral_step.notes    = notes.str() + lateral_step.notes;
+              return lateral_step;
             }
           if (can_relax && (!failure.empty() || at_shortest))
             {
@@ -346,8 +345,7 @@ namespace grainczm
                 << growth << " times stiffer\n";
           relaxation_factor = std::min(stiffest, relaxation_factor * growth);
         }
-      step.constraint =
-        holds_lateral ? Constraint::lateral_strain : Constraint::displacement;
+      step.constraint             = impl_ex_constraint();
       step.relaxation_factor      = relaxation_factor;
       step.imbalance              = model.relaxation_imbalance();
       step.relaxation_dissipation = model.trial_relaxation_dissipation();
@@ -380,6 +378,8 @@ namespace grainczm
 
     template double
     PathFollowing<2>::nominal_increment() const;
+    template PathFollowingParameters::Constraint
+    PathFollowing<2>::impl_ex_constraint() const;
     template bool
     PathFollowing<2>::holds_lateral_strain() const;
     template void

@@ -37,10 +37,10 @@ namespace grainczm
       } constraint = Constraint::displacement;
       /// IMPL-EX: what a step prescribes. platen: the platen's motion;
       /// lateral strain: the platen's, until a step widens the specimen
-      /// dilation_onset times as fast as the first one did or cracks run at
-      /// the shortest platen step, then the specimen's mean lateral strain,
-      /// the platen free to go back (a class II post-peak; as
-      /// Explicit/Stage control).
+      /// lateral_control_dilation_onset (stepper.h) times as fast as the
+      /// first one did or cracks run at the shortest platen step, then the
+      /// specimen's mean lateral strain, the platen free to go back (a
+      /// class II post-peak; as Explicit/Stage control).
       enum class StepControl
       {
         platen,
@@ -284,6 +284,9 @@ namespace grainczm
       /// force, the platen's [m] or the lateral strain's [-].
       double
       nominal_increment() const;
+      /// IMPL-EX: the constraint its steps are solved with now.
+      Constraint
+      impl_ex_constraint() const;
       /// Step control = lateral strain: after an accepted platen step,
       /// whether the specimen now dilates (see StepControl); switches.
       void

@@ -24,6 +24,12 @@ namespace grainczm
       unsigned int max_cut_backs      = 4;  ///< halvings of a failing step
     };
 
+    /// Lateral strain control (Explicit/Stage control, Path following/Step
+    /// control): a step or stage that widens the specimen this many times
+    /// as fast against its shortening as the first, elastic one did starts
+    /// it; the cracks' dilation has begun (doc/explicit.md).
+    constexpr double lateral_control_dilation_onset = 1.25;
+
     /// One step (implicit) or stage (explicit) as the run driver records it.
     struct StepOutcome
     {
