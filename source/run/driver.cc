@@ -85,14 +85,11 @@ namespace grainczm
        * points, and the time left (TimeLeftEstimate).
        */
       std::string
-      progress(const Model::GrainModel<2> &model,
-               const double                wall_time,
-               const TimeLeft             &left)
+      progress(const unsigned int softening,
+               const unsigned int broken,
+               const double       wall_time,
+               const TimeLeft    &left)
       {
-        const auto   counts    = Postprocess::crack_state_counts(model);
-        unsigned int softening = 0, broken = 0;
-        for (unsigned int s = 1; s < counts.size(); ++s)
-          (s < 4 ? softening : broken) += counts[s];
         std::ostringstream out;
         out << static_cast<long>(wall_time) << " s; points softening "
             << softening << ", broken " << broken;
@@ -312,6 +309,18 @@ namespace grainczm
         TimeLeft     left;
         unsigned int softening = 0, broken = 0;
       } last;
+      // The cracks and the stress of the last step's state: after each
+      // step, and at a resume from the restored one.
+      const auto remember_last = [&](const double stress) {
+        const auto counts = Postprocess::crack_state_counts(model);
+        last.softening = last.broken = 0;
+        for (unsigned int s = 1; s < counts.size(); ++s)
+          (s < 4 ? last.softening : last.broken) += counts[s];
+        last.stress = stress;
+        last.wall   = timer.wall_time();
+      };
+      if (step > 0)
+        remember_last(last_stress);
       const unsigned int n_nominal = run.loading().n_steps;
       // From the stress the driver tracks to a user's load in N.
       const double load_scale    = model.width() * model_parameters.thickness;
@@ -428,28 +437,22 @@ namespace grainczm
                            stress,
                            peak_stress,
                            timer.wall_time());
+          remember_last(stress);
+          last.left = time_left.estimate();
           log << name << " " << std::setw(4) << step << "  displacement "
               << std::setw(12) << outcome.platen_displacement << " m  "
               << load_name << " " << load_text(stress, 12) << outcome.details
               << "  ["
-              << progress(model,
+              << progress(last.softening,
+                          last.broken,
                           wall_before + timer.wall_time(),
-                          time_left.estimate())
+                          last.left)
               << "]\n";
           log.flush();
           if (run.output_every > 0 && step % run.output_every == 0)
             snapshot();
-          {
-            const auto counts = Postprocess::crack_state_counts(model);
-            last.softening = last.broken = 0;
-            for (unsigned int s = 1; s < counts.size(); ++s)
-              (s < 4 ? last.softening : last.broken) += counts[s];
-            last.stress = stress;
-            last.wall   = timer.wall_time();
-            last.left   = time_left.estimate();
-            if (log.progress_due())
-              show_progress("");
-          }
+          if (log.progress_due())
+            show_progress("");
           const double drop = std::abs(last_stress) - std::abs(stress);
           last_stress       = stress;
           if (run.stop_drop > 0 && drop > run.stop_drop * std::abs(peak_stress))

@@ -45,7 +45,17 @@ expect_error "was written by a build whose binary layout differs \\(boost archiv
   on2 "$prm/run_resume_rest.prm"
 rm -rf "$stopped/checkpoint" && mv "$stopped/checkpoint.kept" "$stopped/checkpoint"
 # The resumed run: the same table as the straight one, byte for byte.
-on2 "$prm/run_resume_rest.prm" > /dev/null || fail "the resumed run failed"
+resumed=$(on2 "$prm/run_resume_rest.prm" 2>&1) || fail "the resumed run failed: $resumed"
+# Its first progress line shows the restored state: stage 3's stress (from
+# its table row) and its cracks (from the first part's log line).
+stress3=$(awk -F, 'NR == 4 { printf "%.4g", $3 * 1e-6 }' "$stopped/statistics.csv")
+cracks3=$(grep -o "^stage    3 .*points softening [0-9]*, broken [0-9]*" "$stopped/log.txt" |
+  grep -o "points softening [0-9]*, broken [0-9]*")
+first=$(grep -m1 "^stage 4 of 6" <<< "$resumed")
+grep -qF "; last $stress3 MPa" <<< "$first" ||
+  fail "the first progress line after the resume does not show stage 3's $stress3 MPa: $first"
+grep -qF "; $cracks3;" <<< "$first" ||
+  fail "the first progress line after the resume does not show stage 3's '$cracks3': $first"
 grep -q "Resumed from the checkpoint of stage 3" "$stopped/log.txt" ||
   fail "the log does not say it resumed"
 cmp "$straight/statistics.csv" "$stopped/statistics.csv" ||
