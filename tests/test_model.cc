@@ -1,12 +1,18 @@
 // The finite-element model against closed forms: patch tests of the
 // effective modulus, Newton's quadratic convergence, and the work to pull two
 // blocks apart across one cohesive interface.
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/component_mask.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/vector.h>
 
 #include <grainczm/base/exceptions.h>
 #include <grainczm/base/parameter_file.h>
@@ -582,4 +588,56 @@ TEST(Model, LargestEntryNamesTheDofAndItsNode)
                   .find("DoF " + std::to_string(other) + " ("),
                 std::string::npos);
     }
+}
+
+// The AMG's near-null space holds rigid motions: the translations and the
+// rotation strain no element, and they are three independent fields.
+TEST(Model, RigidBodyModesStrainNoElement)
+{
+  dealii::Triangulation<2> triangulation;
+  square_grains(2, 3, 1e-3, 3, triangulation);
+  const dealii::FESystem<2> fe(dealii::FE_Q<2>(1), 2);
+  dealii::DoFHandler<2>     dof_handler(triangulation);
+  dof_handler.distribute_dofs(fe);
+  const std::vector<double> modes = Solvers::rigid_body_modes(dof_handler);
+  const std::size_t         n     = dof_handler.n_dofs();
+  ASSERT_EQ(modes.size(), 3 * n);
+
+  const dealii::QGauss<2> quadrature(2);
+  dealii::FEValues<2>     fe_values(fe, quadrature, dealii::update_gradients);
+  dealii::Vector<double>  field(n);
+  const dealii::FEValuesExtractors::Vector displacement(0);
+  std::vector<dealii::Tensor<2, 2>>        gradients(quadrature.size());
+  for (unsigned int mode = 0; mode < 3; ++mode)
+    {
+      for (std::size_t i = 0; i < n; ++i)
+        field(i) = modes[mode * n + i];
+      double largest_strain = 0., largest_gradient = 0.;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          fe_values.reinit(cell);
+          fe_values[displacement].get_function_gradients(field, gradients);
+          for (const auto &g : gradients)
+            {
+              largest_strain =
+                std::max(largest_strain, dealii::symmetrize(g).norm());
+              largest_gradient = std::max(largest_gradient, g.norm());
+            }
+        }
+      EXPECT_LT(largest_strain, 1e-12) << "mode " << mode;
+      // The translations have no gradient; the rotation a unit skew one.
+      EXPECT_NEAR(largest_gradient, mode < 2 ? 0. : std::sqrt(2.), 1e-12)
+        << "mode " << mode;
+    }
+  // Each translation moves every node along its own axis only.
+  double x_sum = 0., y_sum = 0., overlap = 0.;
+  for (std::size_t i = 0; i < n; ++i)
+    {
+      x_sum += modes[i];
+      y_sum += modes[n + i];
+      overlap += modes[i] * modes[n + i];
+    }
+  EXPECT_EQ(x_sum + y_sum, static_cast<double>(n));
+  EXPECT_EQ(x_sum, y_sum);
+  EXPECT_EQ(overlap, 0.);
 }

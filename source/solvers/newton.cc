@@ -1,4 +1,4 @@
-#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
@@ -7,6 +7,9 @@
 #include <grainczm/base/exceptions.h>
 #include <grainczm/solvers/newton.h>
 
+#include <Epetra_MultiVector.h>
+
+#include <Teuchos_ParameterList.hpp>
 #include <algorithm>
 #include <memory>
 
@@ -14,6 +17,28 @@ namespace grainczm
 {
   namespace Solvers
   {
+    std::vector<double>
+    rigid_body_modes(const dealii::DoFHandler<2> &dof_handler)
+    {
+      const dealii::IndexSet &owned = dof_handler.locally_owned_dofs();
+      const std::size_t       n     = owned.n_elements();
+      std::vector<double>     modes(3 * n, 0.);
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial())
+          for (const unsigned int v : cell->vertex_indices())
+            for (unsigned int c = 0; c < 2; ++c)
+              {
+                const auto dof = cell->vertex_dof_index(v, c);
+                if (!owned.is_element(dof))
+                  continue;
+                const std::size_t       i = owned.index_within_set(dof);
+                const dealii::Point<2> &x = cell->vertex(v);
+                modes[c * n + i]          = 1.;
+                modes[2 * n + i]          = c == 0 ? -x[1] : x[0];
+              }
+      return modes;
+    }
+
     void
     LinearSolverParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
@@ -62,9 +87,7 @@ namespace grainczm
         , direct(parameters.direct_package)
     {
       if (parameters.type == LinearSolverParameters::Type::iterative)
-        dealii::DoFTools::extract_constant_modes(dof_handler,
-                                                 dealii::ComponentMask(),
-                                                 constant_modes);
+        null_space = rigid_body_modes(dof_handler);
     }
 
     LinearSolver::~LinearSolver() = default;
@@ -84,11 +107,16 @@ namespace grainczm
         {
           dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
           data.elliptic              = true;
-          data.constant_modes        = constant_modes;
           data.aggregation_threshold = 1e-4;
           data.smoother_sweeps       = 2;
           amg = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
-          amg->initialize(matrix, data);
+          Teuchos::ParameterList              list;
+          std::unique_ptr<Epetra_MultiVector> modes;
+          data.set_parameters(list, modes, matrix.trilinos_matrix());
+          list.set("null space: type", "pre-computed");
+          list.set("null space: dimension", 3);
+          list.set("null space: vectors", null_space.data());
+          amg->initialize(matrix, list);
           iterations_after_rebuild = 0;
         }
       dealii::SolverControl                 control(parameters.max_iterations,

@@ -44,9 +44,20 @@ namespace grainczm
     };
 
     /**
+     * The near-null space of the AMG hierarchy, as ML reads it (one block of
+     * the locally owned entries per mode, in their order): the two
+     * translations and the in-plane rotation. A grain held only by
+     * softened interfaces turns almost freely; with the rotation GMRES needs
+     * fewer iterations (doc/performance.md). For linear elements, whose
+     * DoFs sit at the vertices.
+     */
+    std::vector<double>
+    rigid_body_modes(const dealii::DoFHandler<2> &dof_handler);
+
+    /**
      * Solves K x = b with the chosen method. The AMG hierarchy (near-null
-     * space: the rigid translations) is kept between solves and rebuilt
-     * when GMRES needs half as many iterations again as just after the
+     * space: the two translations and the rotation) is kept between solves and
+     * rebuilt when GMRES needs half as many iterations again as just after the
      * last rebuild: the tangent changes little from one Newton iteration
      * (and, before cracking, from one step) to the next. The direct solver
      * keeps its symbolic analysis likewise (DirectSolver).
@@ -76,8 +87,9 @@ namespace grainczm
     private:
       LinearSolverParameters parameters;
       /// Keeps the symbolic analysis of the tangent between solves.
-      DirectSolver                                               direct;
-      std::vector<std::vector<bool>>                             constant_modes;
+      DirectSolver direct;
+      /// The AMG's near-null space (rigid_body_modes() in newton.cc).
+      std::vector<double>                                        null_space;
       std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
       unsigned int iterations_after_rebuild = 0;
       unsigned int last_iterations          = 0;
