@@ -325,6 +325,16 @@ add_test(NAME cli.ucs_recalibrated_post_peak
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.ucs_recalibrated_post_peak PROPERTIES
   FIXTURES_REQUIRED ucs_recalibrated)
+# A compression test ends once its peak is confirmed (Run/Stop at
+# displacement past the peak): at the first stage where the rule holds,
+# and alike when resumed (doc/lab.md).
+add_test(NAME cli.ucs_stops_past_the_peak
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/check_past_peak.sh $<TARGET_FILE:grainczm>
+          ${CMAKE_SOURCE_DIR}/tests/cli
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.ucs_stops_past_the_peak PROPERTIES
+  RESOURCE_LOCK output/test_ucs_past_peak
+  PASS_REGULAR_EXPRESSION "stopped past the peak at stage [0-9]+, resumed alike")
 # Under lateral strain control the quick UCS switches to stages that hold
 # the lateral strain once it dilates, each ending on its target.
 add_test(NAME cli.ucs_lateral_control
@@ -395,6 +405,8 @@ set_tests_properties(cli.suite_some_tests_report PROPERTIES
   FIXTURES_REQUIRED suite_some_tests PASS_REGULAR_EXPRESSION "^4\n")
 grainczm_expect_error(suite_no_realization "Number of realizations = 0"
   suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_no_realization.prm)
+grainczm_expect_error(suite_bad_past_peak "Suite/Axial strain past the peak \\(%\\) = 'three stages': expected auto or a number >= 0"
+  suite ${CMAKE_SOURCE_DIR}/tests/cli/suite_bad_past_peak.prm)
 
 # A long explicit run stopped (Run/Maximum steps, or killed) and resumed
 # from its checkpoint (Run/Resume) gives the same stages bit for bit as one

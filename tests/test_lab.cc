@@ -406,16 +406,29 @@ TEST(Lab, FullResolutionTestsAreMeshedWithTrianglesUnlessTheSuiteFileSays)
 // A disc's stages settle to a tenth of the suite file's tolerance (which
 // stage splits depends on how far the cracks before it settled,
 // doc/validation.md); the compression tests keep the suite file's.
+namespace
+{
+  /// A suite whose tests' run files the tests below read: 1 % axial strain
+  /// and 1 % of the diameter in 50 stages, tolerance 1e-5.
+  SuiteParameters
+  suite_for_run_files()
+  {
+    SuiteParameters suite;
+    suite.final_axial_strain     = 0.01;
+    suite.final_brazilian_strain = 0.01;
+    suite.n_steps                = 50;
+    suite.unbalanced_tolerance   = 1e-5;
+    return suite;
+  }
+} // namespace
+
 TEST(Lab, TheBrazilianTestSettlesToATenthOfTheTolerance)
 {
   TestSpecification test;
-  test.name = "t";
-  SuiteParameters suite;
-  suite.final_axial_strain     = 0.01;
-  suite.final_brazilian_strain = 0.01;
-  suite.n_steps                = 50;
-  suite.unbalanced_tolerance   = 2e-5;
-  const auto tolerance         = [&](const TestSpecification::Kind kind) {
+  test.name                  = "t";
+  SuiteParameters suite      = suite_for_run_files();
+  suite.unbalanced_tolerance = 2e-5;
+  const auto tolerance       = [&](const TestSpecification::Kind kind) {
     test.kind              = kind;
     const std::string text = test_parameters(test, suite, "suite.prm", "out");
     const std::string key  = "set Unbalanced force tolerance = ";
@@ -426,6 +439,32 @@ TEST(Lab, TheBrazilianTestSettlesToATenthOfTheTolerance)
   EXPECT_DOUBLE_EQ(tolerance(TestSpecification::Kind::brazilian), 2e-6);
   EXPECT_DOUBLE_EQ(tolerance(TestSpecification::Kind::ucs), 2e-5);
   EXPECT_DOUBLE_EQ(tolerance(TestSpecification::Kind::biaxial), 2e-5);
+}
+
+// A compression test of a suite ends once its peak is confirmed, the strain
+// past it turned into the platen travel of its specimen; a disc ends at its
+// split instead (doc/lab.md).
+TEST(Lab, ACompressionTestEndsAtTheStrainPastItsPeak)
+{
+  TestSpecification test;
+  test.name             = "t";
+  SuiteParameters suite = suite_for_run_files();
+  suite.full_resolution = true;
+  const std::string key = "set Stop at displacement past the peak (mm) = ";
+  const auto        past_peak = [&](const TestSpecification::Kind kind) {
+    test.kind              = kind;
+    const std::string text = test_parameters(test, suite, "suite.prm", "out");
+    const auto        at = text.find(key);
+    return at == std::string::npos ? -1. :
+                                            std::stod(text.substr(at + key.size()));
+  };
+  suite.strain_past_peak = 6e-4;
+  // The full-size specimen is 100 mm high.
+  EXPECT_DOUBLE_EQ(past_peak(TestSpecification::Kind::ucs), 0.06);
+  EXPECT_DOUBLE_EQ(past_peak(TestSpecification::Kind::biaxial), 0.06);
+  EXPECT_EQ(past_peak(TestSpecification::Kind::brazilian), -1.);
+  suite.strain_past_peak = 0.;
+  EXPECT_EQ(past_peak(TestSpecification::Kind::ucs), -1.);
 }
 
 // The report says when a peak is the end of an explicit stage that stopped

@@ -83,6 +83,17 @@ namespace grainczm
                         Patterns::Double(0),
                         "Compression tests end here unless the stress has "
                         "fallen to half its peak before.");
+      prm.declare_entry(
+        "Axial strain past the peak (%)",
+        "auto",
+        Patterns::Anything(),
+        "A compression test also ends once its platens have shortened the "
+        "specimen by this much more than at its peak stress, with no "
+        "stage or step since ending above the peak: the peak counts as "
+        "confirmed (Run/Stop at displacement past the peak). auto: three "
+        "stages' strain (0.06 % with 50 stages to 1 %) at Resolution = "
+        "full, where a post-peak stage costs minutes, and never at quick; "
+        "0: never [%].");
       prm.declare_entry("Final Brazilian displacement (% of diameter)",
                         "0.5",
                         Patterns::Double(0),
@@ -148,6 +159,31 @@ namespace grainczm
       final_brazilian_strain =
         prm.get_double("Final Brazilian displacement (% of diameter)") / 100;
       n_steps = prm.get_integer("Number of steps");
+      {
+        const std::string past = prm.get("Axial strain past the peak (%)");
+        if (past == "auto")
+          strain_past_peak =
+            full_resolution ? 3 * final_axial_strain / n_steps : 0.;
+        else
+          {
+            std::size_t end = 0;
+            try
+              {
+                strain_past_peak = std::stod(past, &end) / 100;
+              }
+            catch (const std::exception &)
+              {
+                end = 0;
+              }
+            if (end == 0 ||
+                past.find_first_not_of(" \t", end) != std::string::npos ||
+                !(strain_past_peak >= 0))
+              throw InputError("Suite/Axial strain past the peak (%) = '" +
+                               past +
+                               "': expected auto or a number >= 0 (0: "
+                               "never).");
+          }
+      }
       crack_initiation_threshold =
         prm.get_double("Crack initiation threshold (% of points)") / 100;
       report_directory   = prm.get("Report directory");
@@ -284,8 +320,12 @@ namespace grainczm
         << "  set Stop at fraction of peak stress = 0.5\n"
         // The disc ends at its splitting drop: the split halves can take
         // load again between the flat platens (doc/lab.md).
-        << (disc ? "  set Stop at drop within a step      = 0.2\n" : "")
-        << "  set Snapshot every (steps)          = "
+        << (disc ? "  set Stop at drop within a step      = 0.2\n" : "");
+      // A compression test's peak, confirmed (doc/lab.md).
+      if (!disc && suite.strain_past_peak > 0)
+        p << "  set Stop at displacement past the peak (mm) = "
+          << suite.strain_past_peak * size.height << "\n";
+      p << "  set Snapshot every (steps)          = "
         << std::max(1u, suite.n_steps / 5) << "\n"
         << "  set Output directory                = " << output_directory
         << "\nend\n";

@@ -264,6 +264,26 @@ namespace grainczm
         last_stress = record.statistics_rows.back()[2];
       last_stress =
         dealii::Utilities::MPI::broadcast(communicator, last_stress, 0);
+      // Where the peak was reached (the first row at the largest stress),
+      // for the rule of the displacement past the peak.
+      // And whether a row after it ended far enough below it to confirm it.
+      double peak_displacement = 0., largest = 0., lowest_since = 0.;
+      if (statistics)
+        for (const auto &row : record.statistics_rows)
+          if (std::abs(row[2]) > largest)
+            {
+              largest           = std::abs(row[2]);
+              peak_displacement = row[1];
+              lowest_since      = largest;
+            }
+          else
+            lowest_since = std::min(lowest_since, std::abs(row[2]));
+      peak_displacement =
+        dealii::Utilities::MPI::broadcast(communicator, peak_displacement, 0);
+      bool peak_confirmed =
+        lowest_since < (1. - peak_confirmation_drop) * largest;
+      peak_confirmed =
+        dealii::Utilities::MPI::broadcast(communicator, peak_confirmed, 0);
       // Where this session started, for the estimate of the time left.
       const double     start_displacement = model.platen_shortening();
       TimeLeftEstimate time_left(start_displacement,
@@ -432,7 +452,14 @@ namespace grainczm
           if (root) // a long run never loses what it computed
             statistics->add_row(row);
           if (std::abs(stress) > std::abs(peak_stress))
-            peak_stress = stress;
+            {
+              peak_stress       = stress;
+              peak_displacement = outcome.platen_displacement;
+              peak_confirmed    = false;
+            }
+          else if (std::abs(stress) <
+                   (1. - peak_confirmation_drop) * std::abs(peak_stress))
+            peak_confirmed = true;
           time_left.record(outcome.platen_displacement,
                            stress,
                            peak_stress,
@@ -461,6 +488,20 @@ namespace grainczm
                   << load_text(drop, 0) << " in this " << name << ", more than "
                   << run.stop_drop << " of the peak "
                   << load_text(peak_stress, 0) << ".\n";
+              break;
+            }
+          if (run.stop_past_peak > 0 && peak_confirmed &&
+              std::abs(outcome.platen_displacement - peak_displacement) >=
+                run.stop_past_peak * (1. - 1e-9))
+            {
+              log << "Stopped past the peak: the platen is "
+                  << std::abs(outcome.platen_displacement - peak_displacement) *
+                       1e3
+                  << " mm from where the peak " << load_text(peak_stress, 0)
+                  << " was reached (Run/Stop at displacement past the peak "
+                  << run.stop_past_peak * 1e3 << " mm); no " << name
+                  << " since has ended above it, and one has ended more than "
+                  << 100 * peak_confirmation_drop << " % below it.\n";
               break;
             }
           if (run.stop_fraction > 0 &&

@@ -61,6 +61,15 @@ namespace grainczm
                         "this fraction of its peak within one step or stage "
                         "(0.2: the splitting drop that ends a Brazilian "
                         "test, doc/lab.md); 0: never [-].");
+      prm.declare_entry(
+        "Stop at displacement past the peak (mm)",
+        "0",
+        Patterns::Double(0),
+        "Stop once the platen is this far from where the peak stress was "
+        "reached, no step or stage since has ended above it, and one has "
+        "ended at least 5 % below it: the peak counts as confirmed (a "
+        "compression test's end in a full-size suite, doc/lab.md); 0: "
+        "never [mm].");
       prm.declare_entry("Snapshot every (steps)",
                         "5",
                         Patterns::Integer(0),
@@ -121,12 +130,14 @@ namespace grainczm
       mesh_file = prm.get("Mesh file");
       final_shortening =
         prm.get_double("Final platen displacement (mm)") * 1e-3;
-      n_steps           = prm.get_integer("Number of steps");
-      solver            = prm.get("Solver");
-      max_cut_backs     = prm.get_integer("Maximum step cut-backs");
-      max_steps         = prm.get_integer("Maximum steps");
-      stop_fraction     = prm.get_double("Stop at fraction of peak stress");
-      stop_drop         = prm.get_double("Stop at drop within a step");
+      n_steps       = prm.get_integer("Number of steps");
+      solver        = prm.get("Solver");
+      max_cut_backs = prm.get_integer("Maximum step cut-backs");
+      max_steps     = prm.get_integer("Maximum steps");
+      stop_fraction = prm.get_double("Stop at fraction of peak stress");
+      stop_drop     = prm.get_double("Stop at drop within a step");
+      stop_past_peak =
+        prm.get_double("Stop at displacement past the peak (mm)") * 1e-3;
       output_directory  = prm.get("Output directory");
       output_every      = prm.get_integer("Snapshot every (steps)");
       checkpoint_every  = prm.get_integer("Checkpoint every (stages)");

@@ -1,6 +1,8 @@
 #ifndef grainczm_lab_measurements_h
 #define grainczm_lab_measurements_h
 
+#include <grainczm/run/parameters.h>
+
 #include <optional>
 #include <vector>
 
@@ -83,8 +85,8 @@ namespace grainczm
     /// flat when the test ended, and the largest value is no peak).
     Peak
     find_peak(const std::vector<double> &stress,
-              const double               drop_fraction     = 0.05,
-              const double               recovery_fraction = 0.9);
+              const double drop_fraction     = Run::peak_confirmation_drop,
+              const double recovery_fraction = 0.9);
 
     /// Apparent elastic constants of the specimen as measured.
     struct ElasticConstants

@@ -39,12 +39,14 @@ namespace grainczm
       std::vector<double> confining_stresses; ///< [Pa]
       bool                ucs = true, biaxial = true, brazilian = true;
       unsigned int        n_realizations = 1;
-      double              size_factor    = 1.;        ///< of the specimens
-      double              final_axial_strain;         ///< compression [-]
-      double              final_brazilian_strain;     ///< disc, P/D [-]
-      unsigned int        n_steps;                    ///< per test
-      double              crack_initiation_threshold; ///< fraction of points
-      std::string         report_directory;
+      double              size_factor    = 1.; ///< of the specimens
+      double              final_axial_strain;  ///< compression [-]
+      /// Compression: strain past the peak that ends a test; 0: never [-].
+      double       strain_past_peak = 0.;
+      double       final_brazilian_strain;     ///< disc, P/D [-]
+      unsigned int n_steps;                    ///< per test
+      double       crack_initiation_threshold; ///< fraction of points
+      std::string  report_directory;
       /// Reuse finished tests and resume stopped ones (explicit solver).
       bool resume = false;
       /// Size of the process groups that run tests side by side; 0: all.

@@ -11,6 +11,11 @@ namespace grainczm
 {
   namespace Run
   {
+    /// A peak counts as one once a later step or stage has ended this
+    /// fraction of it below it, for the stop rule past the peak and for the
+    /// lab's measurements alike (Lab::find_peak) [-].
+    constexpr double peak_confirmation_drop = 0.05;
+
     /// Subsection "Run": the mesh, the solver, the loading, the stop rules
     /// and the output of a run.
     struct Parameters
@@ -23,6 +28,8 @@ namespace grainczm
       unsigned int max_steps;     ///< 0: ten times n_steps
       double       stop_fraction; ///< of the peak stress; 0: never
       double       stop_drop;     ///< fall within a step, of the peak; 0: never
+      /// Platen travel from the peak without a higher stress [m]; 0: never.
+      double       stop_past_peak;
       std::string  output_directory;
       unsigned int output_every;
       unsigned int checkpoint_every; ///< stages or steps; 0: never
