@@ -124,6 +124,15 @@ TEST(TimeLeftEstimate, FollowsTheFallToThePostPeakStopOnceThereIsOne)
   EXPECT_DOUBLE_EQ(left.estimate().seconds, (96. - 50.) / 2.);
   EXPECT_EQ(left.estimate().target, "to the post-peak stop at the fall so far");
 
+  // A peak confirmed under the rule of the displacement past it: the
+  // travel to that rule's stop, 8 um from step 102's 102 um at 1 s a um.
+  left.set_end_past_peak(108e-6);
+  EXPECT_DOUBLE_EQ(left.estimate().seconds, 6.);
+  EXPECT_EQ(left.estimate().target,
+            "at most, to the end past the confirmed peak");
+  left.set_end_past_peak(std::nullopt);
+  EXPECT_DOUBLE_EQ(left.estimate().seconds, (96. - 50.) / 2.);
+
   // Without a stop rule the bound is the final displacement, said plainly.
   TimeLeftEstimate to_the_end(0., 1e-3, 0., false);
   to_the_end.record(1e-4, 5e6, 5e6, 10.);

@@ -465,6 +465,13 @@ namespace grainczm
                            peak_stress,
                            timer.wall_time());
           remember_last(stress);
+          if (run.stop_past_peak > 0)
+            time_left.set_end_past_peak(
+              peak_confirmed ?
+                std::optional<double>(
+                  peak_displacement +
+                  std::copysign(run.stop_past_peak, run.final_shortening)) :
+                std::nullopt);
           last.left = time_left.estimate();
           log << name << " " << std::setw(4) << step << "  displacement "
               << std::setw(12) << outcome.platen_displacement << " m  "

@@ -34,6 +34,13 @@ namespace grainczm
       recorded = true;
     }
 
+    void
+    TimeLeftEstimate::set_end_past_peak(
+      const std::optional<double> &displacement)
+    {
+      end_past_peak = displacement;
+    }
+
     TimeLeft
     TimeLeftEstimate::estimate() const
     {
@@ -46,6 +53,17 @@ namespace grainczm
       left.target  = stop_fraction > 0 || stops_at_drop ?
                        "at most, to the final platen displacement" :
                        "to the final platen displacement";
+
+      if (end_past_peak)
+        {
+          const double to_end =
+            wall * std::abs(*end_past_peak - displacement) / moved;
+          if (to_end < left.seconds)
+            {
+              left.seconds = to_end;
+              left.target  = "at most, to the end past the confirmed peak";
+            }
+        }
 
       // Post-peak: the load's fall since this session's highest, extrapolated
       // to the stop. Only once the fall is clear (2 % of the peak), so that

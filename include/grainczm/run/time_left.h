@@ -1,6 +1,7 @@
 #ifndef grainczm_run_time_left_h
 #define grainczm_run_time_left_h
 
+#include <optional>
 #include <string>
 
 namespace grainczm
@@ -21,7 +22,9 @@ namespace grainczm
      * of the peak, or at a drop) says that this is a bound. Once the load
      * has fallen from this session's highest, the fall's own rate gives the
      * time to the post-peak stop, which is what a compression test to 50 %
-     * post-peak needs.
+     * post-peak needs. Once a peak is confirmed under the rule of the
+     * displacement past it, the time to that rule's stop at the rate of
+     * travel bounds it too.
      */
     class TimeLeftEstimate
     {
@@ -41,6 +44,13 @@ namespace grainczm
              const double peak_load,
              const double wall_time);
 
+      /**
+       * Under Run/Stop at displacement past the peak: the platen
+       * displacement at which the run will stop, once its peak is
+       * confirmed; std::nullopt while it is not (again, after a new peak).
+       */
+      void
+      set_end_past_peak(const std::optional<double> &displacement);
       TimeLeft
       estimate() const;
 
@@ -50,7 +60,8 @@ namespace grainczm
       double displacement = 0., load = 0., peak_load = 0., wall = 0.;
       bool   recorded = false;
       /// This session's highest load and when it was reached.
-      double session_highest = 0., wall_at_highest = 0.;
+      double                session_highest = 0., wall_at_highest = 0.;
+      std::optional<double> end_past_peak;
     };
   } // namespace Run
 } // namespace grainczm
