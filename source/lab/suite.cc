@@ -177,7 +177,7 @@ namespace grainczm
               }
             if (end == 0 ||
                 past.find_first_not_of(" \t", end) != std::string::npos ||
-                !(strain_past_peak >= 0))
+                !(strain_past_peak >= 0) || !std::isfinite(strain_past_peak))
               throw InputError("Suite/Axial strain past the peak (%) = '" +
                                past +
                                "': expected auto or a number >= 0 (0: "
