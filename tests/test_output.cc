@@ -130,6 +130,9 @@ TEST(TimeLeftEstimate, FollowsTheFallToThePostPeakStopOnceThereIsOne)
   EXPECT_DOUBLE_EQ(left.estimate().seconds, 6.);
   EXPECT_EQ(left.estimate().target,
             "at most, to the end past the confirmed peak");
+  // Confirmed only beyond that displacement: the run stops at this step.
+  left.set_end_past_peak(100e-6);
+  EXPECT_DOUBLE_EQ(left.estimate().seconds, 0.);
   left.set_end_past_peak(std::nullopt);
   EXPECT_DOUBLE_EQ(left.estimate().seconds, (96. - 50.) / 2.);
 

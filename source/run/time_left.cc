@@ -1,5 +1,6 @@
 #include <grainczm/run/time_left.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace grainczm
@@ -56,8 +57,12 @@ namespace grainczm
 
       if (end_past_peak)
         {
+          // Once confirmed beyond that displacement, the run stops now.
+          const double direction =
+            final_displacement >= start_displacement ? 1. : -1.;
           const double to_end =
-            wall * std::abs(*end_past_peak - displacement) / moved;
+            wall * std::max(0., direction * (*end_past_peak - displacement)) /
+            moved;
           if (to_end < left.seconds)
             {
               left.seconds = to_end;
