@@ -99,6 +99,29 @@ namespace grainczm
         return out.str();
       }
 
+      /// A run's peak as the stop rule past it needs: where it was reached
+      /// (the first step at the largest stress) and whether a later step
+      /// has ended far enough below it to confirm it.
+      struct PeakTracker
+      {
+        double stress = 0., displacement = 0.;
+        bool   confirmed = false;
+
+        void
+        record(const double step_displacement, const double step_stress)
+        {
+          if (std::abs(step_stress) > std::abs(stress))
+            {
+              stress       = step_stress;
+              displacement = step_displacement;
+              confirmed    = false;
+            }
+          else if (std::abs(step_stress) <
+                   (1. - peak_confirmation_drop) * std::abs(stress))
+            confirmed = true;
+        }
+      };
+
       /// @p seconds as "1 h 5 min", "12 min 5 s" or "42 s".
       std::string
       clock_text(const double seconds)
@@ -264,26 +287,16 @@ namespace grainczm
         last_stress = record.statistics_rows.back()[2];
       last_stress =
         dealii::Utilities::MPI::broadcast(communicator, last_stress, 0);
-      // Where the peak was reached (the first row at the largest stress),
-      // for the rule of the displacement past the peak.
-      // And whether a row after it ended far enough below it to confirm it.
-      double peak_displacement = 0., largest = 0., lowest_since = 0.;
+      // The peak as the stop rule past it needs, replayed from the rows of
+      // the resumed run (process 0 holds them).
+      PeakTracker peak;
       if (statistics)
         for (const auto &row : record.statistics_rows)
-          if (std::abs(row[2]) > largest)
-            {
-              largest           = std::abs(row[2]);
-              peak_displacement = row[1];
-              lowest_since      = largest;
-            }
-          else
-            lowest_since = std::min(lowest_since, std::abs(row[2]));
-      peak_displacement =
-        dealii::Utilities::MPI::broadcast(communicator, peak_displacement, 0);
-      bool peak_confirmed =
-        lowest_since < (1. - peak_confirmation_drop) * largest;
-      peak_confirmed =
-        dealii::Utilities::MPI::broadcast(communicator, peak_confirmed, 0);
+          peak.record(row[1], row[2]);
+      peak.displacement =
+        dealii::Utilities::MPI::broadcast(communicator, peak.displacement, 0);
+      peak.confirmed =
+        dealii::Utilities::MPI::broadcast(communicator, peak.confirmed, 0);
       // Where this session started, for the estimate of the time left.
       const double     start_displacement = model.platen_shortening();
       TimeLeftEstimate time_left(start_displacement,
@@ -452,14 +465,8 @@ namespace grainczm
           if (root) // a long run never loses what it computed
             statistics->add_row(row);
           if (std::abs(stress) > std::abs(peak_stress))
-            {
-              peak_stress       = stress;
-              peak_displacement = outcome.platen_displacement;
-              peak_confirmed    = false;
-            }
-          else if (std::abs(stress) <
-                   (1. - peak_confirmation_drop) * std::abs(peak_stress))
-            peak_confirmed = true;
+            peak_stress = stress;
+          peak.record(outcome.platen_displacement, stress);
           time_left.record(outcome.platen_displacement,
                            stress,
                            peak_stress,
@@ -467,9 +474,9 @@ namespace grainczm
           remember_last(stress);
           if (run.stop_past_peak > 0)
             time_left.set_end_past_peak(
-              peak_confirmed ?
+              peak.confirmed ?
                 std::optional<double>(
-                  peak_displacement +
+                  peak.displacement +
                   std::copysign(run.stop_past_peak, run.final_shortening)) :
                 std::nullopt);
           last.left = time_left.estimate();
@@ -497,12 +504,12 @@ namespace grainczm
                   << load_text(peak_stress, 0) << ".\n";
               break;
             }
-          if (run.stop_past_peak > 0 && peak_confirmed &&
-              std::abs(outcome.platen_displacement - peak_displacement) >=
+          if (run.stop_past_peak > 0 && peak.confirmed &&
+              std::abs(outcome.platen_displacement - peak.displacement) >=
                 run.stop_past_peak * (1. - 1e-9))
             {
               log << "Stopped past the peak: the platen is "
-                  << std::abs(outcome.platen_displacement - peak_displacement) *
+                  << std::abs(outcome.platen_displacement - peak.displacement) *
                        1e3
                   << " mm from where the peak " << load_text(peak_stress, 0)
                   << " was reached (Run/Stop at displacement past the peak "
